@@ -1,0 +1,1 @@
+"""gaitlab: learning quadruped gaits with a Central Pattern Generator and PPO."""

@@ -1,0 +1,1 @@
+from gaitlab.app import main; main()  # noqa: E702

@@ -1,0 +1,120 @@
+"""``task=bench``: environment cost against raw PyBullet physics, measured in one run.
+
+For each env x method the env runs ``bench.steps`` steps with random actions while every
+``stepSimulation`` call inside it is timed, so the reported ratio (env step time / physics
+time) compares the two on exactly the same simulated motion. A standalone raw
+``stepSimulation`` rate (robot standing on the floor) is printed for reference.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+
+import numpy as np
+import pybullet as p
+from rich.console import Console
+from rich.table import Table
+
+from gaitlab.config import ENV_NAMES, METHOD_NAMES, Config, load_config
+from gaitlab.envs.locomotion import LocomotionEnv
+from gaitlab.sim import terrain, world
+from gaitlab.sim.robot import STAND_POSE_RAD, Laikago
+
+
+def raw_physics_rate(cfg: Config, steps: int) -> float:
+    """stepSimulation calls per second with the Laikago standing on the plain floor."""
+    client = world.connect(cfg.sim)
+    try:
+        terrain.build_plain(client, cfg.env.terrain)
+        robot = Laikago(client, cfg.sim)
+        robot.reset((0.0, 0.0, 0.48), STAND_POSE_RAD)
+        for _ in range(200):  # settle onto the floor
+            p.stepSimulation(physicsClientId=client)
+        start = time.perf_counter()
+        for _ in range(steps):
+            p.stepSimulation(physicsClientId=client)
+        return steps / (time.perf_counter() - start)
+    finally:
+        world.disconnect(client)
+
+
+class _TimedPhysics:
+    """Replaces ``world.step`` to accumulate the time spent inside stepSimulation."""
+
+    def __init__(self) -> None:
+        self.seconds = 0.0
+        self._original = world.step
+
+    def __enter__(self) -> "_TimedPhysics":
+        def timed(client: int) -> None:
+            start = time.perf_counter()
+            p.stepSimulation(physicsClientId=client)
+            self.seconds += time.perf_counter() - start
+
+        world.step = timed
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        world.step = self._original
+
+
+def env_rates(cfg: Config, steps: int, seed: int) -> dict[str, float]:
+    """Env steps/s, physics share and reset cost for one env x method (random actions)."""
+    env = LocomotionEnv(cfg)
+    rng = np.random.default_rng(seed)
+    actions = rng.uniform(-1.0, 1.0, size=(steps, env.action_space.shape[0])).astype(np.float32)
+    try:
+        env.reset(seed=seed)
+        step_seconds = reset_seconds = 0.0
+        resets = 0
+        with _TimedPhysics() as physics:
+            for action in actions:
+                start = time.perf_counter()
+                _, _, terminated, truncated, _ = env.step(action)
+                step_seconds += time.perf_counter() - start
+                if terminated or truncated:
+                    start = time.perf_counter()
+                    env.reset()
+                    reset_seconds += time.perf_counter() - start
+                    resets += 1
+        return {
+            "env_steps_per_s": steps / step_seconds,
+            "physics_steps_per_s": steps / physics.seconds,
+            "cost_ratio": step_seconds / physics.seconds,
+            "reset_ms": 1000.0 * reset_seconds / max(resets, 1),
+            "resets": float(resets),
+        }
+    finally:
+        env.close()
+
+
+def run_bench(cfg: Config) -> list[dict[str, object]]:
+    """Measure and print the table; returns its rows (medians over ``bench.repeats``)."""
+    rows: list[dict[str, object]] = []
+    raw = float(np.median([raw_physics_rate(cfg, cfg.bench.steps) for _ in range(cfg.bench.repeats)]))
+    for env_name in ENV_NAMES:
+        for method in METHOD_NAMES:
+            run_cfg = load_config([f"env={env_name}", f"method={method}", "env.vision=false"])
+            run_cfg = dataclasses.replace(run_cfg, sim=cfg.sim)
+            samples = [env_rates(run_cfg, cfg.bench.steps, cfg.seed + r) for r in range(cfg.bench.repeats)]
+            row: dict[str, object] = {"env": env_name, "method": method}
+            for key in samples[0]:
+                row[key] = float(np.median([s[key] for s in samples]))
+            rows.append(row)
+    table = Table(title=f"gaitlab env cost vs raw physics ({cfg.bench.steps} steps x {cfg.bench.repeats}, medians)")
+    for column in ("env", "method", "env steps/s", "physics-in-env steps/s", "env/physics cost", "reset ms"):
+        table.add_column(column, justify="right")
+    for row in rows:
+        table.add_row(
+            str(row["env"]),
+            str(row["method"]),
+            f"{row['env_steps_per_s']:.0f}",
+            f"{row['physics_steps_per_s']:.0f}",
+            f"{row['cost_ratio']:.3f}x",
+            f"{row['reset_ms']:.1f}",
+        )
+    console = Console()
+    console.print(f"raw stepSimulation (Laikago standing, plain floor): {raw:.0f} steps/s")
+    console.print(table)
+    return rows

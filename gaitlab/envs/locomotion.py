@@ -1,0 +1,194 @@
+"""The gymnasium environment: Laikago on the plain floor or the slope path, 500 Hz control.
+
+Composes the robot (``sim.robot``), the terrain (``sim.terrain``), an action model
+(``envs.actions``) and the reward terms (``envs.rewards``). Observations follow Tables
+3.3/3.4: roll, pitch, w_x, w_y, 8 motor angles; then for CPG methods the 7 filtered CPG
+parameters and the master phase; then, with vision on, the latent vector (last entries).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Callable, Optional
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from gaitlab import cpg
+from gaitlab.config import Config, ConfigError
+from gaitlab.envs.actions import make_action_model
+from gaitlab.envs.rewards import step_reward
+from gaitlab.sim import terrain, world
+from gaitlab.sim.robot import MOTOR_NAMES, SPAWN_HEIGHT_M, Laikago, RobotState, is_finite
+
+# (client id, robot state) -> latent vector of size env.latent_dim
+LatentSource = Callable[[int, RobotState], np.ndarray]
+
+# Table 3.4 observation ranges.
+ROBOT_OBS_LOW = np.array([-math.pi, -math.pi, -10.0, -10.0] + [-1.0] * 4 + [-1.7] * 4)
+ROBOT_OBS_HIGH = np.array([math.pi, math.pi, 10.0, 10.0] + [1.0] * 4 + [0.3] * 4)
+CPG_OBS_LOW = np.array([0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.3, 0.0])  # f, A_h, A_st, A_sw, d, o_h, o_k, phase
+CPG_OBS_HIGH = np.array([10.0, 1.0, 0.5, 1.0, 0.95, 0.4, 0.7, 2 * math.pi])
+LATENT_BOUND = 10.0
+
+
+class LocomotionEnv(gym.Env):
+    """Laikago locomotion toward x = goal on ``plain`` or ``slope`` with a Table 4.1 method."""
+
+    metadata = {"render_modes": []}
+
+    def __init__(
+        self,
+        cfg: Config,
+        latent_source: Optional[LatentSource] = None,
+        evaluation: bool = False,
+    ) -> None:
+        self.cfg = cfg
+        env_cfg = cfg.env
+        if env_cfg.vision and latent_source is None:
+            raise ConfigError(
+                "env.vision: the slope env with vision needs a VAE encoder (latent_source); "
+                "set env.vision=false to train without the latent"
+            )
+        self.dt_s = 1.0 / cfg.sim.frequency_hz
+        self.time_limit_s = env_cfg.eval_time_limit_s if evaluation else env_cfg.time_limit_s
+        self.max_steps = int(round(self.time_limit_s / self.dt_s))
+        self.actions = make_action_model(cfg.method, cfg.cpg, self.dt_s)
+        self.uses_cpg = self.actions.cpg is not None
+        self.latent_source = latent_source if env_cfg.vision else None
+
+        low = [ROBOT_OBS_LOW] + ([CPG_OBS_LOW] if self.uses_cpg else [])
+        high = [ROBOT_OBS_HIGH] + ([CPG_OBS_HIGH] if self.uses_cpg else [])
+        if self.latent_source is not None:
+            low.append(np.full(env_cfg.latent_dim, -LATENT_BOUND))
+            high.append(np.full(env_cfg.latent_dim, LATENT_BOUND))
+        self._obs_low = np.concatenate(low).astype(np.float32)
+        self._obs_high = np.concatenate(high).astype(np.float32)
+        self.observation_space = spaces.Box(self._obs_low, self._obs_high, dtype=np.float32)
+        self.action_space = spaces.Box(-1.0, 1.0, (self.actions.action_dim,), dtype=np.float32)
+        self._obs = np.zeros(self._obs_low.shape, dtype=np.float32)
+        self._latent = np.zeros(env_cfg.latent_dim, dtype=np.float32)
+
+        self.client = world.connect(cfg.sim)
+        self.robot = Laikago(self.client, cfg.sim)
+        self.segments: tuple[terrain.Segment, ...] = terrain.plain_floor()
+        self._terrain_bodies: list[int] = []
+        if env_cfg.name == "plain":
+            self._terrain_bodies = terrain.build_plain(self.client, env_cfg.terrain)
+        self._motor_targets = np.zeros(8)
+        self._step = 0
+        self._x_prev = 0.0
+
+    # -- gymnasium API -----------------------------------------------------------------
+    def reset(self, *, seed: Optional[int] = None, options: Optional[dict[str, Any]] = None):
+        """Start an episode; ``options["cpg_params"]`` fixes the initial CPG parameters."""
+        super().reset(seed=seed)
+        options = options or {}
+        env_cfg = self.cfg.env
+        if env_cfg.name == "slope":
+            terrain.remove_bodies(self.client, self._terrain_bodies)
+            self.segments = terrain.slope_path(self.np_random, env_cfg.terrain)
+            self._terrain_bodies = terrain.build_slope(self.client, self.segments, env_cfg.terrain)
+        params = None
+        if self.uses_cpg:
+            if "cpg_params" in options:
+                params = cpg.as_param_array(options["cpg_params"])
+            elif env_cfg.random_cpg_init:
+                params = cpg.random_params(self.np_random, tuple(self.cfg.cpg.freq_range))
+            else:
+                params = cpg.as_param_array(self.cfg.cpg.rollout_params)
+        self._motor_targets[:] = self.actions.reset(params)
+        start_z = SPAWN_HEIGHT_M + terrain.height_at(self.segments, 0.0)
+        self.robot.reset((0.0, 0.0, start_z), self._motor_targets)
+        self._step = 0
+        state = self.robot.read()
+        self._x_prev = float(state.position_m[0])
+        self._refresh_latent(state)
+        return self._observe(state), self._info(state, fell=False, reached_goal=False, sim_error=False)
+
+    def step(self, action: np.ndarray):
+        self._motor_targets[:] = self.actions.targets(np.asarray(action, dtype=np.float64))
+        self.robot.command(self._motor_targets)
+        world.step(self.client)
+        self._step += 1
+        state = self.robot.read()
+        env_cfg = self.cfg.env
+        x, y = float(state.position_m[0]), float(state.position_m[1])
+        t_s = self._step * self.dt_s
+
+        sim_error = not is_finite(state) or float(np.linalg.norm(state.velocity_mps)) > env_cfg.max_base_speed_mps
+        reached_goal = not sim_error and x >= env_cfg.goal_m
+        fell = sim_error or (
+            abs(state.rpy_rad[0]) > env_cfg.max_tilt_rad or abs(state.rpy_rad[1]) > env_cfg.max_tilt_rad
+        )
+        backward = x < -env_cfg.max_backward_m
+        off_path = env_cfg.corridor_half_width_m is not None and abs(y) > env_cfg.corridor_half_width_m
+        terminated = bool(reached_goal or fell or backward or off_path)
+        truncated = bool(not terminated and self._step >= self.max_steps)
+
+        reward, progress, angular, penalty = step_reward(
+            env_cfg.reward,
+            dx_m=x - self._x_prev if not sim_error else 0.0,
+            dt_s=self.dt_s,
+            body_rate_radps=state.body_rate_radps if not sim_error else (0.0, 0.0, 0.0),
+            done=terminated or truncated,
+            reached_goal=reached_goal,
+            t_s=t_s,
+            t_max_s=self.time_limit_s,
+            x_m=x if not sim_error else self._x_prev,
+            goal_m=env_cfg.goal_m,
+        )
+        self._x_prev = x if not sim_error else self._x_prev
+        if self.latent_source is not None and self._step % env_cfg.latent_every_steps == 0 and not sim_error:
+            self._refresh_latent(state)
+        info = self._info(state, fell=fell, reached_goal=reached_goal, sim_error=sim_error)
+        info["reward_terms"] = {"progress": progress, "angular": angular, "penalty": penalty}
+        info["off_path"] = off_path
+        info["moved_back"] = backward
+        obs = self._observe(state) if not sim_error else self._obs.copy()
+        return obs, float(reward), terminated, truncated, info
+
+    def close(self) -> None:
+        world.disconnect(self.client)
+        super().close()
+
+    # -- helpers ---------------------------------------------------------------------------
+    def _refresh_latent(self, state: RobotState) -> None:
+        if self.latent_source is not None:
+            self._latent[:] = self.latent_source(self.client, state)
+
+    def _observe(self, state: RobotState) -> np.ndarray:
+        obs = self._obs
+        obs[0:2] = state.rpy_rad[0:2]
+        obs[2:4] = state.body_rate_radps[0:2]
+        obs[4:12] = state.motor_angles_rad
+        end = 12
+        if self.uses_cpg:
+            obs[12:19] = self.actions.cpg.params
+            obs[19] = self.actions.cpg.phase_rad
+            end = 20
+        if self.latent_source is not None:
+            obs[end:] = self._latent
+        np.clip(obs, self._obs_low, self._obs_high, out=obs)
+        return obs.copy()
+
+    def _info(self, state: RobotState, *, fell: bool, reached_goal: bool, sim_error: bool) -> dict[str, Any]:
+        x = float(state.position_m[0])
+        return {
+            "t_s": self._step * self.dt_s,
+            "x_m": x,
+            "y_m": float(state.position_m[1]),
+            "z_m": float(state.position_m[2]),
+            "terrain": terrain.kind_at(self.segments, x),
+            "fell": bool(fell),
+            "reached_goal": bool(reached_goal),
+            "sim_error": bool(sim_error),
+            "cpg_params": self.actions.cpg.params.copy() if self.uses_cpg else None,
+            "cpg_phase_rad": self.actions.cpg.phase_rad if self.uses_cpg else None,
+            "motor_targets": self._motor_targets.copy(),
+            "motor_angles": state.motor_angles_rad.copy(),
+        }
+
+
+__all__ = ["LocomotionEnv", "LatentSource", "MOTOR_NAMES"]

@@ -1,0 +1,119 @@
+"""The simulated Unitree Laikago: URDF, joint map, spawn pose, motor commands, state.
+
+Facts (DESIGN §4.8): ``laikago/laikago_toes_zup.urdf`` spawned at z = 0.48 with identity
+orientation faces world +x. Its motors are joints 0,1,2 / 4,5,6 / 8,9,10 / 12,13,14 for
+FR, FL, RR, RL x (abduction, hip, knee). The eight controlled motors are ordered as the
+thesis's tables list them: four hips, then four knees, each in the CPG's leg order
+FL, BR, FR, BL. Abduction (coronal) joints are held at 0.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import pybullet as p
+
+from gaitlab.config import SimConfig
+
+URDF = "laikago/laikago_toes_zup.urdf"
+URDF_LORES = "laikago/laikago_toes_zup_lores.urdf"
+SPAWN_HEIGHT_M = 0.48
+# URDF joint index of (abduction, hip, knee) per leg, keyed by the CPG's leg names.
+LEG_JOINTS = {"FL": (4, 5, 6), "BR": (8, 9, 10), "FR": (0, 1, 2), "BL": (12, 13, 14)}
+LEG_ORDER = ("FL", "BR", "FR", "BL")
+HIP_JOINTS = tuple(LEG_JOINTS[leg][1] for leg in LEG_ORDER)
+KNEE_JOINTS = tuple(LEG_JOINTS[leg][2] for leg in LEG_ORDER)
+ABDUCTION_JOINTS = tuple(LEG_JOINTS[leg][0] for leg in LEG_ORDER)
+MOTOR_JOINTS = HIP_JOINTS + KNEE_JOINTS
+MOTOR_NAMES = tuple(f"hip_{leg}" for leg in LEG_ORDER) + tuple(f"knee_{leg}" for leg in LEG_ORDER)
+# A stable stand in URDF space (DESIGN §4.8): hip ~0, knee flexed.
+STAND_POSE_RAD = np.array([0.0] * 4 + [-0.75] * 4)
+
+
+@dataclass
+class RobotState:
+    """Base pose and motor readings; arrays are reused between reads (copy to keep)."""
+
+    position_m: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    velocity_mps: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    rpy_rad: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    body_rate_radps: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    motor_angles_rad: np.ndarray = field(default_factory=lambda: np.zeros(8))
+    motor_velocities_radps: np.ndarray = field(default_factory=lambda: np.zeros(8))
+    motor_torques_nm: np.ndarray = field(default_factory=lambda: np.zeros(8))
+
+
+class Laikago:
+    """One Laikago in a pybullet client, driven by POSITION_CONTROL on 8 hip/knee motors."""
+
+    def __init__(self, client: int, cfg: SimConfig) -> None:
+        self.client = client
+        flags = p.URDF_USE_SELF_COLLISION if cfg.self_collision else 0
+        self.body = p.loadURDF(
+            URDF_LORES if cfg.lores_meshes else URDF,
+            [0.0, 0.0, SPAWN_HEIGHT_M],
+            [0.0, 0.0, 0.0, 1.0],
+            flags=flags,
+            physicsClientId=client,
+        )
+        self._joints = list(ABDUCTION_JOINTS + MOTOR_JOINTS)
+        self._forces = [cfg.motor_max_force_nm] * len(self._joints)
+        self._targets = [0.0] * len(self._joints)  # abduction targets stay 0
+        self._motor_joints = list(MOTOR_JOINTS)
+        self.state = RobotState()
+
+    def reset(self, base_position_m: tuple[float, float, float], motor_angles_rad: np.ndarray) -> None:
+        """Place the base (upright, facing +x, at rest) and set the 8 motor angles."""
+        p.resetBasePositionAndOrientation(
+            self.body, base_position_m, (0.0, 0.0, 0.0, 1.0), physicsClientId=self.client
+        )
+        p.resetBaseVelocity(self.body, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), physicsClientId=self.client)
+        for joint in ABDUCTION_JOINTS:
+            p.resetJointState(self.body, joint, 0.0, 0.0, physicsClientId=self.client)
+        for joint, angle in zip(MOTOR_JOINTS, motor_angles_rad):
+            p.resetJointState(self.body, joint, float(angle), 0.0, physicsClientId=self.client)
+        self.command(motor_angles_rad)
+
+    def command(self, motor_targets_rad: np.ndarray) -> None:
+        """Send position targets (URDF space, rad) to the 8 motors; abduction held at 0."""
+        targets = self._targets
+        targets[4:] = motor_targets_rad.tolist()
+        p.setJointMotorControlArray(
+            self.body,
+            self._joints,
+            p.POSITION_CONTROL,
+            targetPositions=targets,
+            forces=self._forces,
+            physicsClientId=self.client,
+        )
+
+    def read(self) -> RobotState:
+        """Read base pose, body-frame rates and motor angles into :attr:`state`."""
+        s = self.state
+        position, quaternion = p.getBasePositionAndOrientation(self.body, physicsClientId=self.client)
+        linear, angular = p.getBaseVelocity(self.body, physicsClientId=self.client)
+        s.position_m[:] = position
+        s.velocity_mps[:] = linear
+        s.rpy_rad[:] = p.getEulerFromQuaternion(quaternion)
+        # Body-frame angular velocity: R^T w (R row-major from the base quaternion).
+        r = p.getMatrixFromQuaternion(quaternion)
+        wx, wy, wz = angular
+        s.body_rate_radps[0] = r[0] * wx + r[3] * wy + r[6] * wz
+        s.body_rate_radps[1] = r[1] * wx + r[4] * wy + r[7] * wz
+        s.body_rate_radps[2] = r[2] * wx + r[5] * wy + r[8] * wz
+        joints = p.getJointStates(self.body, self._motor_joints, physicsClientId=self.client)
+        for i, joint in enumerate(joints):
+            s.motor_angles_rad[i] = joint[0]
+            s.motor_velocities_radps[i] = joint[1]
+            s.motor_torques_nm[i] = joint[3]
+        return s
+
+
+def is_finite(state: RobotState) -> bool:
+    """Whether every reading is a finite number (False means the simulation blew up)."""
+    return bool(
+        math.isfinite(float(state.position_m.sum() + state.velocity_mps.sum() + state.rpy_rad.sum()))
+        and math.isfinite(float(state.body_rate_radps.sum() + state.motor_angles_rad.sum()))
+    )

@@ -1,0 +1,169 @@
+"""The six gymnasium environments: API checks, Table 4.1 dims, determinism, termination."""
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env as gym_check_env
+from stable_baselines3.common.env_checker import check_env as sb3_check_env
+
+import gaitlab.envs  # noqa: F401  (registers gaitlab/Plain-v0, gaitlab/Slope-v0)
+from gaitlab.config import ConfigError, load_config
+from gaitlab.envs.locomotion import LocomotionEnv
+
+COMBOS = [(env, method) for env in ("plain", "slope") for method in ("direct", "cpg", "cpg_mod")]
+OBS_DIMS = {"direct": 12, "cpg": 20, "cpg_mod": 20}
+ACT_DIMS = {"direct": 8, "cpg": 7, "cpg_mod": 15}
+
+
+@pytest.fixture
+def make_env():
+    envs = []
+
+    def _make(env_name, method, *overrides, **kwargs):
+        env = LocomotionEnv(load_config([f"env={env_name}", f"method={method}", *overrides]), **kwargs)
+        envs.append(env)
+        return env
+
+    yield _make
+    for env in envs:
+        env.close()
+
+
+@pytest.mark.parametrize("env_name, method", COMBOS)
+def test_gymnasium_and_sb3_checkers_accept_every_env(make_env, env_name, method):
+    env = make_env(env_name, method)
+    gym_check_env(env, skip_render_check=True)
+    sb3_check_env(env, warn=False)
+
+
+@pytest.mark.parametrize("env_name, method", COMBOS)
+def test_spaces_follow_table_4_1_without_vision(make_env, env_name, method):
+    env = make_env(env_name, method)
+    assert env.observation_space.shape == (OBS_DIMS[method],)
+    assert env.action_space.shape == (ACT_DIMS[method],)
+    assert np.all(env.action_space.low == -1.0) and np.all(env.action_space.high == 1.0)
+
+
+def test_registered_ids_build_envs_by_method():
+    env = gym.make("gaitlab/Slope-v0", method="cpg_mod")
+    try:
+        assert env.observation_space.shape == (20,) and env.action_space.shape == (15,)
+        assert env.unwrapped.cfg.env.terrain.lateral_friction == 0.5
+    finally:
+        env.close()
+
+
+def test_vision_without_an_encoder_is_a_clear_error():
+    with pytest.raises(ConfigError, match="env.vision"):
+        LocomotionEnv(load_config(["env=slope", "env.vision=true"]))
+
+
+def test_vision_latent_is_the_last_observation_entries(make_env):
+    calls = []
+
+    def latent_source(client, state):
+        calls.append(float(state.position_m[0]))
+        return np.full(16, 0.5 + len(calls))
+
+    env = make_env("slope", "cpg_mod", "env.vision=true", latent_source=latent_source)
+    assert env.observation_space.shape == (36,)
+    obs, _ = env.reset(seed=1)
+    assert np.allclose(obs[20:], 1.5)
+    action = np.zeros(15, dtype=np.float32)
+    for step in range(1, 101):
+        obs, *_ = env.step(action)
+        expected = 1.5 if step < 50 else (2.5 if step < 100 else 3.5)
+        assert np.allclose(obs[20:], expected), step  # refreshed every 50 steps
+    assert len(calls) == 3
+
+
+@pytest.mark.parametrize("env_name, method", [("plain", "cpg_mod"), ("slope", "cpg"), ("slope", "direct")])
+def test_same_seed_gives_identical_observations_for_500_steps(make_env, env_name, method):
+    actions = np.random.default_rng(7).uniform(-1, 1, size=(500, ACT_DIMS[method])).astype(np.float32)
+
+    def rollout(env):
+        obs, _ = env.reset(seed=123)
+        trace = [obs]
+        for action in actions:
+            obs, reward, terminated, truncated, _ = env.step(action)
+            trace.append(np.append(obs, reward))
+            if terminated or truncated:
+                obs, _ = env.reset(seed=124)
+        return trace
+
+    first = rollout(make_env(env_name, method))
+    second = rollout(make_env(env_name, method))
+    assert all(np.array_equal(a, b) for a, b in zip(first, second))
+
+
+def test_reset_draws_random_cpg_parameters_within_table_3_5(make_env):
+    env = make_env("plain", "cpg")
+    seen = []
+    for seed in range(20):
+        obs, info = env.reset(seed=seed)
+        params = info["cpg_params"]
+        seen.append(params)
+        assert 1.5 <= params[0] <= 4.0 and 0.5 <= params[4] <= 0.95 and 0.3 <= params[6] <= 0.7
+        assert np.allclose(obs[12:19], params, atol=1e-6)
+    assert np.ptp(np.array(seen)[:, 0]) > 1.0  # frequencies really vary
+
+
+def test_info_carries_pose_terrain_and_cpg_state(make_env):
+    env = make_env("slope", "cpg_mod")
+    env.reset(seed=3)
+    _, _, _, _, info = env.step(np.zeros(15, dtype=np.float32))
+    for key in ("x_m", "y_m", "terrain", "fell", "reached_goal", "cpg_params", "motor_targets", "reward_terms"):
+        assert key in info
+    assert info["terrain"] == "flat"  # the start pad
+    assert info["motor_targets"].shape == (8,) and info["cpg_params"].shape == (7,)
+
+
+def test_tilting_past_half_a_radian_terminates_with_the_time_penalty(make_env):
+    import pybullet as p
+
+    env = make_env("plain", "cpg")
+    env.reset(seed=0)
+    for _ in range(250):  # 0.5 s
+        env.step(np.zeros(7, dtype=np.float32))
+    quat = p.getQuaternionFromEuler([0.8, 0.0, 0.0])
+    p.resetBasePositionAndOrientation(env.robot.body, [0.0, 0.0, 0.5], quat, physicsClientId=env.client)
+    _, reward, terminated, truncated, info = env.step(np.zeros(7, dtype=np.float32))
+    assert terminated and not truncated and info["fell"]
+    assert reward == pytest.approx(-1000.0 + 1000.0 * 251 / 5000)
+
+
+def test_leaving_the_slope_path_sideways_terminates(make_env):
+    import pybullet as p
+
+    env = make_env("slope", "cpg")
+    env.reset(seed=0)
+    p.resetBasePositionAndOrientation(env.robot.body, [0.5, 1.2, 0.48], [0, 0, 0, 1], physicsClientId=env.client)
+    _, _, terminated, _, info = env.step(np.zeros(7, dtype=np.float32))
+    assert terminated and info["off_path"]
+
+
+def test_exploding_simulation_is_flagged_not_hidden(make_env):
+    import pybullet as p
+
+    env = make_env("plain", "direct")
+    env.reset(seed=0)
+    p.resetBaseVelocity(env.robot.body, [50.0, 0.0, 0.0], [0, 0, 0], physicsClientId=env.client)
+    obs, reward, terminated, _, info = env.step(np.zeros(8, dtype=np.float32))
+    assert terminated and info["sim_error"] and info["fell"]
+    assert np.all(np.isfinite(obs)) and reward < -900
+
+
+def test_time_limit_truncates_at_the_configured_steps(make_env):
+    env = make_env("plain", "cpg", "env.time_limit_s=0.1", "env.max_tilt_rad=3.0", "env.max_backward_m=100")
+    env.reset(seed=0)
+    steps = 0
+    truncated = terminated = False
+    while not (truncated or terminated):
+        *_, terminated, truncated, _ = env.step(np.zeros(7, dtype=np.float32))
+        steps += 1
+    assert truncated and not terminated and steps == 50
+
+
+def test_evaluation_mode_allows_forty_seconds(make_env):
+    assert make_env("plain", "cpg", evaluation=True).max_steps == 20000
+    assert make_env("plain", "cpg").max_steps == 5000
