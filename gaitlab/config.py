@@ -156,10 +156,15 @@ class MethodConfig:
 
 @dataclass
 class CPGParamsConfig:
-    """A full set of the seven CPG parameters (Eqs 3.4-3.10), thesis convention."""
+    """A full set of the seven CPG parameters (Eqs 3.4-3.10), thesis convention.
+
+    The defaults are the open-loop gait of ``task=rollout``: chosen from a grid over
+    f, A_h, A_sw, d, o_k as one that walks ~10 m in 10 s on the plain floor, upright and
+    straight (see the README).
+    """
 
     f: float = 3.5
-    A_h: float = 0.15
+    A_h: float = 0.2
     A_st: float = 0.05
     A_sw: float = 0.3
     d: float = 0.6

@@ -296,6 +296,7 @@ def _load_ground(client_id: int, cfg: Any) -> int:
         os.path.join(pybullet_data.getDataPath(), "plane.urdf"),
         basePosition=[0.0, 0.0, 0.0],
         useFixedBase=True,
+        flags=p.URDF_ENABLE_CACHED_GRAPHICS_SHAPES,  # reuse the plane mesh across rebuilds
         physicsClientId=client_id,
     )
     if body < 0:
