@@ -4,17 +4,25 @@ defaults:
   - gaitlab_schema
   - env: plain
   - method: cpg
+  - ppo: ${env}          # Table 4.2 on plain, Table 4.4 on slope
+  - vae: default         # vision (issue 4): Table 3.1 VAE, Table 3.2 hyperparameters
+  - collect: default     # vision (issue 4): task=collect image dataset
   - _self_
+  - experiment: null     # a thesis-table preset: experiment=table_4_3 | table_4_5 | table_4_7 | smoke
 
-task: rollout
+task: train              # train (then evaluate) | evaluate | rollout | bench
 seed: 0
+experiment_name: default
+run_dir: outputs/${env.name}-${method.name}/seed=${seed}
+overwrite: false
 
 hydra:
   job:
     name: gaitlab
     chdir: false
+  output_subdir: .hydra/${task}
   run:
-    dir: outputs/${env.name}-${method.name}/seed=${seed}
+    dir: ${run_dir}
   sweep:
-    dir: multirun/default
+    dir: multirun/${experiment_name}
     subdir: ${env.name}-${method.name}/seed=${seed}

@@ -2,18 +2,69 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import sys
+from pathlib import Path
 
 import hydra
+from hydra.core.hydra_config import HydraConfig
+from hydra.types import RunMode
 from omegaconf import DictConfig
 
 from gaitlab.config import CONF_DIR, Config, ConfigError, register_configs, to_config
 
 
+def resolve_run_dir(cfg: Config) -> Path:
+    """The run directory: Hydra's job dir in a sweep, else ``run_dir``."""
+    if HydraConfig.initialized() and HydraConfig.get().mode == RunMode.MULTIRUN:
+        return Path(HydraConfig.get().runtime.output_dir)
+    if not cfg.run_dir:
+        raise ConfigError("run_dir: needs a directory (e.g. run_dir=outputs/plain-cpg/seed=0)")
+    return Path(cfg.run_dir)
+
+
+def run_train(cfg: Config) -> dict[str, float]:
+    """Train (or resume) one run, evaluate it, mark it done; returns the evaluation summary."""
+    from gaitlab.learn.evaluate import evaluate, format_summary
+    from gaitlab.learn.train import train
+    from gaitlab.runs import mark_done, update_meta
+
+    root = resolve_run_dir(cfg)
+    cfg = dataclasses.replace(cfg, run_dir=str(root))
+    train(cfg, root)
+    summary = evaluate(cfg, root)
+    update_meta(root, status="finished", evaluation=summary)
+    mark_done(root)
+    print(f"{cfg.env.name}-{cfg.method.name} seed={cfg.seed}: {format_summary(summary)}")
+    print(f"run directory: {root}")
+    return summary
+
+
+def run_evaluate(cfg: Config) -> dict[str, float]:
+    """Re-evaluate an existing run with this command's ``eval.*`` settings."""
+    from gaitlab.learn.evaluate import evaluate, format_summary, load_run_config
+    from gaitlab.runs import RunPaths, update_meta
+
+    root = resolve_run_dir(cfg)
+    run_cfg = dataclasses.replace(load_run_config(root), eval=cfg.eval, run_dir=str(root))
+    if RunPaths(root).trials.exists() and not cfg.overwrite:
+        raise ConfigError(
+            f"run_dir: {root} already has eval/trials.csv; add overwrite=true to replace its evaluation"
+        )
+    summary = evaluate(run_cfg, root)
+    update_meta(root, evaluation=summary)
+    print(f"{run_cfg.env.name}-{run_cfg.method.name} seed={run_cfg.seed}: {format_summary(summary)}")
+    return summary
+
+
 def run_task(cfg: Config) -> None:
     """Run ``cfg.task``; tasks print their results."""
-    if cfg.task == "rollout":
+    if cfg.task == "train":
+        run_train(cfg)
+    elif cfg.task == "evaluate":
+        run_evaluate(cfg)
+    elif cfg.task == "rollout":
         from gaitlab.rollout import run_rollout
 
         print(json.dumps(run_rollout(cfg)))
@@ -21,8 +72,16 @@ def run_task(cfg: Config) -> None:
         from gaitlab.bench import run_bench
 
         run_bench(cfg)
+    elif cfg.task == "collect":  # vision (issue 4)
+        from gaitlab.vision.dataset import collect
+
+        print(json.dumps(collect(cfg)))
+    elif cfg.task == "vae":  # vision (issue 4)
+        from gaitlab.vision.train import train_vae
+
+        print(json.dumps(train_vae(cfg)))
     else:
-        raise ConfigError(f"task: task={cfg.task!r} is not available in this version; use task=rollout or task=bench")
+        raise ConfigError(f"task: task={cfg.task!r} is not available in this version; use train, evaluate, rollout or bench")
 
 
 @hydra.main(version_base="1.3", config_path=str(CONF_DIR), config_name="config")

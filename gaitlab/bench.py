@@ -61,7 +61,10 @@ class _TimedPhysics:
 
 def env_rates(cfg: Config, steps: int, seed: int) -> dict[str, float]:
     """Env steps/s, physics share and reset cost for one env x method (random actions)."""
-    env = LocomotionEnv(cfg)
+    from gaitlab.vision.encoder import latent_source_for
+
+    latent = latent_source_for(cfg)
+    env = LocomotionEnv(cfg, latent_source=latent)
     rng = np.random.default_rng(seed)
     actions = rng.uniform(-1.0, 1.0, size=(steps, env.action_space.shape[0])).astype(np.float32)
     try:
@@ -78,13 +81,17 @@ def env_rates(cfg: Config, steps: int, seed: int) -> dict[str, float]:
                     env.reset()
                     reset_seconds += time.perf_counter() - start
                     resets += 1
-        return {
+        rates = {
             "env_steps_per_s": steps / step_seconds,
             "physics_steps_per_s": steps / physics.seconds,
             "cost_ratio": step_seconds / physics.seconds,
             "reset_ms": 1000.0 * reset_seconds / max(resets, 1),
             "resets": float(resets),
         }
+        if latent is not None:  # vision (issue 4): camera + encoder cost per latent refresh
+            rates["render_ms"] = 1000.0 * latent.render_s / max(latent.calls, 1)
+            rates["encode_ms"] = 1000.0 * latent.encode_s / max(latent.calls, 1)
+        return rates
     finally:
         env.close()
 
@@ -102,12 +109,13 @@ def run_bench(cfg: Config) -> list[dict[str, object]]:
             for key in samples[0]:
                 row[key] = float(np.median([s[key] for s in samples]))
             rows.append(row)
+    rows.extend(_vision_rows(cfg, rows))
     table = Table(title=f"gaitlab env cost vs raw physics ({cfg.bench.steps} steps x {cfg.bench.repeats}, medians)")
     for column in ("env", "method", "env steps/s", "physics-in-env steps/s", "env/physics cost", "reset ms"):
         table.add_column(column, justify="right")
     for row in rows:
         table.add_row(
-            str(row["env"]),
+            str(row["env"]) + ("+vision" if row.get("vision") else ""),
             str(row["method"]),
             f"{row['env_steps_per_s']:.0f}",
             f"{row['physics_steps_per_s']:.0f}",
@@ -117,4 +125,32 @@ def run_bench(cfg: Config) -> list[dict[str, object]]:
     console = Console()
     console.print(f"raw stepSimulation (Laikago standing, plain floor): {raw:.0f} steps/s")
     console.print(table)
+    for row in rows:
+        if row.get("vision"):
+            console.print(
+                f"{row['env']}+vision {row['method']}: a step costs {row['vision_cost_ratio']:.3f}x the same env "
+                f"without vision (camera {row['render_ms']:.1f} ms + encoder {row['encode_ms']:.1f} ms per latent, "
+                f"every {row['latent_every_steps']} steps)"
+            )
     return rows
+
+
+def _vision_rows(cfg: Config, rows: list[dict[str, object]]) -> list[dict[str, object]]:
+    """Slope + vision (camera and frozen encoder every 50 steps) next to its no-vision row."""
+    from gaitlab.config import ConfigError
+
+    method = "cpg_mod"
+    try:
+        run_cfg = load_config(["env=slope", f"method={method}", "env.vision=true", f"vae.checkpoint={cfg.vae.checkpoint}"])
+        run_cfg = dataclasses.replace(run_cfg, sim=cfg.sim)
+        samples = [env_rates(run_cfg, cfg.bench.steps, cfg.seed + r) for r in range(cfg.bench.repeats)]
+    except ConfigError as error:
+        Console().print(f"slope+vision row skipped: {error}")
+        return []
+    row: dict[str, object] = {"env": "slope", "method": method, "vision": True,
+                              "latent_every_steps": run_cfg.env.latent_every_steps}
+    for key in samples[0]:
+        row[key] = float(np.median([s[key] for s in samples]))
+    base = next(r for r in rows if r["env"] == "slope" and r["method"] == method)
+    row["vision_cost_ratio"] = float(base["env_steps_per_s"]) / float(row["env_steps_per_s"])
+    return [row]

@@ -20,6 +20,8 @@ ENV_NAMES = ("plain", "slope")
 METHOD_NAMES = ("direct", "cpg", "cpg_mod")
 TASKS = ("train", "evaluate", "rollout", "bench", "collect", "vae", "video")
 PENALTIES = ("time", "distance")
+ACTIVATIONS = ("tanh", "relu", "elu", "leaky_relu")
+VEC_ENVS = ("dummy", "subproc")
 
 
 class ConfigError(ValueError):
@@ -120,6 +122,7 @@ class EnvConfig:
     latent_every_steps: int = 50
     terrain: TerrainConfig = field(default_factory=TerrainConfig)
     reward: RewardConfig = field(default_factory=RewardConfig)
+    camera: CameraConfig = field(default_factory=lambda: CameraConfig())  # vision (issue 4)
 
     def __post_init__(self) -> None:
         _require(self.name in ENV_NAMES, "env.name", f"unknown env {self.name!r}; choose one of {ENV_NAMES}")
@@ -218,21 +221,226 @@ class BenchConfig:
 
 
 @dataclass
+class PPOConfig:
+    """PPO hyperparameters of Tables 4.2 / 4.4 / 4.6 (the tables' ``gamma`` is ``cpg.gamma``).
+
+    ``n_steps`` is the rollout size per update summed over all envs (DESIGN §4.13); keys the
+    tables do not give keep stable-baselines3's defaults.
+    """
+
+    name: str = "plain"
+    n_steps: int = 16384
+    batch_size: int = 2048
+    learning_rate: float = 0.0003
+    total_timesteps: int = 10_000_000
+    activation_fn: str = "tanh"
+    actor_arch: list[int] = field(default_factory=lambda: [200, 200])
+    critic_arch: list[int] = field(default_factory=lambda: [200, 200])
+    n_epochs: int = 10
+    gamma: float = 0.99
+    gae_lambda: float = 0.95
+    clip_range: float = 0.2
+    ent_coef: float = 0.0
+    vf_coef: float = 0.5
+    max_grad_norm: float = 0.5
+
+    def __post_init__(self) -> None:
+        _require(self.n_steps > 0, "ppo.n_steps", f"must be positive, got {self.n_steps}")
+        _require(self.batch_size > 1, "ppo.batch_size", f"must be > 1, got {self.batch_size}")
+        _require(
+            self.batch_size <= self.n_steps,
+            "ppo.batch_size",
+            f"({self.batch_size}) is larger than the rollout ppo.n_steps ({self.n_steps}); lower it",
+        )
+        _require(self.learning_rate > 0, "ppo.learning_rate", f"must be positive, got {self.learning_rate}")
+        _require(self.total_timesteps > 0, "ppo.total_timesteps", "must be positive")
+        _require(
+            self.activation_fn in ACTIVATIONS,
+            "ppo.activation_fn",
+            f"unknown activation {self.activation_fn!r}; choose one of {ACTIVATIONS}",
+        )
+        for key in ("actor_arch", "critic_arch"):
+            arch = getattr(self, key)
+            _require(len(arch) > 0 and min(arch) > 0, f"ppo.{key}", f"needs positive layer sizes, got {arch}")
+        _require(self.n_epochs > 0, "ppo.n_epochs", "must be positive")
+        _require(0 < self.gamma <= 1, "ppo.gamma", "the discount factor must be in (0, 1]")
+
+
+@dataclass
+class TrainConfig:
+    """How a run is executed: budget, vectorisation, checkpoints."""
+
+    total_timesteps: Optional[int] = None
+    n_envs: int = 8
+    vec_env: str = "subproc"
+    n_workers: int = 2
+    checkpoint_every: int = 200_000
+    normalize_obs: bool = True
+    normalize_reward: bool = True
+    progress_bar: bool = True
+    torch_threads: int = 1
+
+    def __post_init__(self) -> None:
+        if self.total_timesteps is not None:
+            _require(
+                self.total_timesteps > 0,
+                "train.total_timesteps",
+                f"must be positive, got {self.total_timesteps} (null uses ppo.total_timesteps)",
+            )
+        _require(self.n_envs > 0, "train.n_envs", f"must be positive, got {self.n_envs}")
+        _require(self.vec_env in VEC_ENVS, "train.vec_env", f"unknown {self.vec_env!r}; choose one of {VEC_ENVS}")
+        _require(self.n_workers > 0, "train.n_workers", "must be positive")
+        _require(self.checkpoint_every > 0, "train.checkpoint_every", "must be positive (timesteps)")
+        _require(self.torch_threads > 0, "train.torch_threads", "must be positive")
+
+
+@dataclass
+class EvalConfig:
+    """The post-training evaluation (thesis: 50 trials); seeds disjoint from training."""
+
+    episodes: int = 50
+    deterministic: bool = True
+    seed_base: int = 1_000_000
+    time_limit_s: Optional[float] = None
+
+    def __post_init__(self) -> None:
+        _require(self.episodes > 0, "eval.episodes", f"must be positive, got {self.episodes}")
+        _require(self.seed_base >= 0, "eval.seed_base", "must be >= 0")
+        if self.time_limit_s is not None:
+            _require(self.time_limit_s > 0, "eval.time_limit_s", "must be positive or null (env.eval_time_limit_s)")
+
+
+@dataclass
+class CameraConfig:
+    """Head camera of DESIGN §4.12 (``env.camera``): mount, lens, image size."""
+
+    width_px: int = 128
+    height_px: int = 128
+    fov_deg: float = 90.0
+    near_m: float = 0.1
+    far_m: float = 30.0
+    forward_offset_m: float = 0.2
+    up_offset_m: float = 0.0
+
+    def __post_init__(self) -> None:
+        _require(self.width_px > 0 and self.height_px > 0, "env.camera.width_px", "image sizes must be positive (thesis: 128)")
+        _require(0.0 < self.fov_deg < 180.0, "env.camera.fov_deg", "must be in (0, 180) degrees (thesis code: 90)")
+        _require(0.0 < self.near_m < self.far_m, "env.camera.near_m", "need 0 < near_m < far_m")
+
+
+@dataclass
+class CollectConfig:
+    """``task=collect``: VAE images from camera poses sampled along seeded slope paths."""
+
+    mode: str = "auto"
+    images: int = 512
+    images_per_path: int = 16
+    out_dir: str = "data/vae_images"
+    x_range_m: list[float] = field(default_factory=lambda: [-0.5, 10.5])
+    lateral_m: float = 0.9
+    base_height_m: list[float] = field(default_factory=lambda: [0.40, 0.50])
+    yaw_deg: float = 25.0
+    pitch_jitter_deg: float = 4.0
+    roll_jitter_deg: float = 4.0
+    lookahead_m: float = 1.0
+    progress_bar: bool = True
+
+    def __post_init__(self) -> None:
+        _require(self.mode in ("auto", "gui"), "collect.mode", f"unknown mode {self.mode!r}; choose auto or gui")
+        _require(self.images > 0, "collect.images", "must be positive (thesis: 512)")
+        _require(self.images_per_path > 0, "collect.images_per_path", "must be positive")
+        _check_range("collect.x_range_m", self.x_range_m)
+        _require(self.lateral_m >= 0, "collect.lateral_m", "must be >= 0")
+        _check_range("collect.base_height_m", self.base_height_m, low=0.0)
+        for key in ("yaw_deg", "pitch_jitter_deg", "roll_jitter_deg"):
+            _require(0 <= getattr(self, key) < 90, f"collect.{key}", "must be in [0, 90) degrees")
+
+
+VAE_ACTIVATIONS = ("tanh", "sigmoid")
+
+
+@dataclass
+class VAEConfig:
+    """The Table 3.1 VAE: training (``task=vae``, Table 3.2) and the env's frozen encoder."""
+
+    name: str = "default"
+    checkpoint: str = "models/vae/encoder.pt"
+    data_dir: str = "data/vae_images"
+    out_dir: str = "outputs/vae"
+    export_dir: Optional[str] = None
+    latent_dim: int = 16
+    output_activation: str = "tanh"
+    leaky_relu_slope: float = 0.01
+    train_images: int = 448
+    val_images: int = 64
+    hflip_p: float = 0.5
+    vflip_p: float = 0.5
+    lr: float = 0.005
+    batch_size: int = 16
+    kld_weight: float = 0.00025
+    epochs: int = 300
+    grid_images: int = 8
+    seed_offset: int = 0
+    torch_threads: int = 1
+    progress_bar: bool = True
+
+    def __post_init__(self) -> None:
+        _require(self.latent_dim > 0, "vae.latent_dim", "must be positive (thesis: 16)")
+        _require(
+            self.output_activation in VAE_ACTIVATIONS,
+            "vae.output_activation",
+            f"unknown activation {self.output_activation!r}; choose one of {VAE_ACTIVATIONS}",
+        )
+        _require(self.leaky_relu_slope >= 0, "vae.leaky_relu_slope", "must be >= 0")
+        _require(self.train_images > 0, "vae.train_images", "must be positive (thesis: 448)")
+        _require(self.val_images > 0, "vae.val_images", "must be positive (thesis: 64)")
+        for key in ("hflip_p", "vflip_p"):
+            _require(0.0 <= getattr(self, key) <= 1.0, f"vae.{key}", "is a probability in [0, 1]")
+        _require(self.lr > 0, "vae.lr", f"must be positive (thesis: 0.005), got {self.lr}")
+        _require(self.batch_size > 0, "vae.batch_size", "must be positive (thesis: 16)")
+        _require(self.kld_weight >= 0, "vae.kld_weight", "must be >= 0 (thesis: 0.00025)")
+        _require(self.epochs > 0, "vae.epochs", "must be positive (thesis: 300)")
+        _require(self.grid_images > 0, "vae.grid_images", "must be positive")
+        _require(self.seed_offset >= 0, "vae.seed_offset", "must be >= 0")
+        _require(self.torch_threads > 0, "vae.torch_threads", "must be positive (1 on this machine)")
+
+
+@dataclass
 class Config:
     """The whole gaitlab config tree."""
 
-    task: str = "rollout"
+    task: str = "train"
     seed: int = 0
     env: EnvConfig = field(default_factory=EnvConfig)
     method: MethodConfig = field(default_factory=MethodConfig)
     cpg: CPGConfig = field(default_factory=CPGConfig)
     sim: SimConfig = field(default_factory=SimConfig)
+    ppo: PPOConfig = field(default_factory=PPOConfig)
+    train: TrainConfig = field(default_factory=TrainConfig)
+    eval: EvalConfig = field(default_factory=EvalConfig)
     rollout: RolloutConfig = field(default_factory=RolloutConfig)
     bench: BenchConfig = field(default_factory=BenchConfig)
+    experiment_name: str = "default"
+    run_dir: Optional[str] = None
+    overwrite: bool = False
+    # vision (issue 4)
+    collect: CollectConfig = field(default_factory=CollectConfig)
+    vae: VAEConfig = field(default_factory=VAEConfig)
 
     def __post_init__(self) -> None:
         _require(self.task in TASKS, "task", f"unknown task {self.task!r}; choose one of {TASKS}")
         _require(self.seed >= 0, "seed", "must be a non-negative integer")
+        rollout = self.ppo.n_steps
+        _require(
+            rollout % self.train.n_envs == 0,
+            "train.n_envs",
+            f"must divide the rollout ppo.n_steps={rollout} (each env collects n_steps/n_envs)",
+        )
+        _require(
+            self.train.vec_env != "subproc" or self.train.n_envs % self.train.n_workers == 0,
+            "train.n_workers",
+            f"must divide train.n_envs={self.train.n_envs} (each worker process runs n_envs/n_workers envs)",
+        )
         _require(
             self.cpg.gamma <= self.sim.frequency_hz,
             "cpg.gamma",

@@ -18,6 +18,10 @@ def make(env_name: str, method: str = "cpg", overrides: Sequence[str] = (), **kw
     from gaitlab.envs.locomotion import LocomotionEnv
 
     cfg = load_config([f"env={env_name}", f"method={method}", *overrides])
+    if "latent_source" not in kwargs:  # vision (issue 4): the frozen VAE encoder when env.vision
+        from gaitlab.vision.encoder import latent_source_for
+
+        kwargs["latent_source"] = latent_source_for(cfg)
     return LocomotionEnv(cfg, **kwargs)
 
 

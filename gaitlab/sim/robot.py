@@ -63,6 +63,10 @@ class Laikago:
         self._targets = [0.0] * len(self._joints)  # abduction targets stay 0
         self._motor_joints = list(MOTOR_JOINTS)
         self.state = RobotState()
+        self.total_mass_kg = sum(
+            p.getDynamicsInfo(self.body, link, physicsClientId=client)[0]
+            for link in range(-1, p.getNumJoints(self.body, physicsClientId=client))
+        )
 
     def reset(self, base_position_m: tuple[float, float, float], motor_angles_rad: np.ndarray) -> None:
         """Place the base (upright, facing +x, at rest) and set the 8 motor angles."""

@@ -1,0 +1,12 @@
+# Table 3.2 row 6: lr 0.0005, kld weight 0.00025, batch 16, tanh; thesis lowest loss 1945.38
+# (the original's definition: squared error summed over a batch of 16 images on [0, 1] pixels + kld * mean KL).
+defaults:
+  - default
+  - _self_
+
+name: table_3_2_row6
+lr: 0.0005
+kld_weight: 0.00025
+batch_size: 16
+output_activation: tanh
+seed_offset: 0

@@ -1,0 +1,1 @@
+"""Learning: SB3 PPO training with resume, vectorised envs, and evaluation."""

@@ -1,0 +1,171 @@
+"""Training-time callbacks and the resumable CSV logger.
+
+Checkpoints are taken at rollout boundaries (when the policy weights and the timestep
+counter agree), so a resumed run reaches exactly the total an uninterrupted run reaches.
+"""
+
+from __future__ import annotations
+
+import csv
+import signal
+import time
+from pathlib import Path
+from typing import Any, Optional
+
+from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.logger import KVWriter
+from stable_baselines3.common.vec_env import VecNormalize
+
+from gaitlab.runs import MONITOR_COLUMNS, RunPaths
+
+
+class AppendingCSVWriter(KVWriter):
+    """SB3 logger output to a CSV that survives resumes: rows are appended, never rewritten,
+    except when a new key appears (then the file is rewritten once with the wider header)."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self.keys: list[str] = []
+        if path.exists() and path.stat().st_size > 0:
+            with path.open(newline="") as handle:
+                self.keys = next(csv.reader(handle), [])
+
+    def write(self, key_values: dict[str, Any], key_excluded: dict[str, Any], step: int = 0) -> None:
+        row = {
+            key: value
+            for key, value in key_values.items()
+            if "csv" not in (key_excluded.get(key) or ()) and not hasattr(value, "shape")
+        }
+        new_keys = [key for key in sorted(row) if key not in self.keys]
+        if new_keys:
+            old_rows = []
+            if self.path.exists() and self.keys:
+                with self.path.open(newline="") as handle:
+                    old_rows = list(csv.DictReader(handle))
+            self.keys = self.keys + new_keys
+            with self.path.open("w", newline="") as handle:
+                writer = csv.DictWriter(handle, fieldnames=self.keys)
+                writer.writeheader()
+                writer.writerows(old_rows)
+        with self.path.open("a", newline="") as handle:
+            csv.DictWriter(handle, fieldnames=self.keys).writerow(row)
+
+    def close(self) -> None:
+        pass
+
+
+class EpisodeLog(BaseCallback):
+    """Appends one row per finished training episode to ``train/monitor.csv``."""
+
+    def __init__(self, path: Path, elapsed_before_s: float = 0.0) -> None:
+        super().__init__()
+        self.path = path
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._start = time.monotonic() - elapsed_before_s
+        self._handle: Any = None
+        self._writer: Any = None
+
+    def _on_training_start(self) -> None:
+        is_new = not self.path.exists() or self.path.stat().st_size == 0
+        self._handle = self.path.open("a", newline="")
+        self._writer = csv.writer(self._handle)
+        if is_new:
+            self._writer.writerow(MONITOR_COLUMNS)
+
+    def _on_step(self) -> bool:
+        for info in self.locals["infos"]:
+            episode = info.get("episode")
+            if episode is not None:
+                self._writer.writerow(
+                    [
+                        round(float(episode["r"]), 4),
+                        int(episode["l"]),
+                        round(time.monotonic() - self._start, 2),
+                        self.num_timesteps,
+                        round(float(info.get("x_m", float("nan"))), 4),
+                        bool(info.get("reached_goal", False)),
+                        bool(info.get("fell", False)),
+                    ]
+                )
+        return True
+
+    def _on_rollout_end(self) -> None:
+        self._handle.flush()
+
+    def _on_training_end(self) -> None:
+        if self._handle is not None:
+            self._handle.close()
+
+
+class RolloutCheckpoint(BaseCallback):
+    """Saves model + VecNormalize every ``every`` timesteps, at rollout boundaries, and
+    stops training cleanly (returning False) once a stop signal was received."""
+
+    def __init__(self, paths: RunPaths, every: int, keep: int = 2) -> None:
+        super().__init__()
+        self.paths = paths
+        self.every = every
+        self.keep = keep
+        self.boundary = 0
+        self._last_saved: Optional[int] = None
+        self.stop_signal: Optional[int] = None
+
+    def _on_training_start(self) -> None:
+        self.boundary = self.num_timesteps
+        self._last_saved = self.num_timesteps
+
+    def _on_rollout_start(self) -> None:
+        self.boundary = self.num_timesteps
+        if self.num_timesteps - (self._last_saved or 0) >= self.every:
+            self.save()
+
+    def _on_step(self) -> bool:
+        return self.stop_signal is None
+
+    def save(self) -> Path:
+        """Write the checkpoint of the last rollout boundary; returns the model path."""
+        self.model.num_timesteps = self.boundary
+        self.paths.checkpoints.mkdir(parents=True, exist_ok=True)
+        model_path, vecnorm_path = self.paths.checkpoint(self.boundary)
+        vecnorm = self.model.get_vec_normalize_env()
+        assert isinstance(vecnorm, VecNormalize)
+        vecnorm.save(str(vecnorm_path.with_suffix(".tmp")))
+        vecnorm_path.with_suffix(".tmp").replace(vecnorm_path)
+        self.model.save(str(model_path.with_suffix(".tmp.zip")))
+        model_path.with_suffix(".tmp.zip").replace(model_path)
+        self._last_saved = self.boundary
+        self._prune()
+        return model_path
+
+    def _prune(self) -> None:
+        steps = sorted(
+            int(p.name.split("_")[1]) for p in self.paths.checkpoints.glob("model_*_steps.zip")
+        )
+        for old in steps[: -self.keep]:
+            for path in self.paths.checkpoint(old):
+                path.unlink(missing_ok=True)
+
+
+class StopOnSignal:
+    """Context manager: the first SIGINT/SIGTERM asks ``checkpoint`` to stop at the next
+    step; a second one interrupts at once (Python's default)."""
+
+    def __init__(self, checkpoint: RolloutCheckpoint) -> None:
+        self.checkpoint = checkpoint
+        self._previous: dict[int, Any] = {}
+
+    def _handle(self, signum: int, frame: Any) -> None:
+        if self.checkpoint.stop_signal is not None:
+            raise KeyboardInterrupt
+        self.checkpoint.stop_signal = signum
+        print(f"\ngaitlab: signal {signum} received, saving a checkpoint and stopping (again to abort)", flush=True)
+
+    def __enter__(self) -> "StopOnSignal":
+        for signum in (signal.SIGINT, signal.SIGTERM):
+            self._previous[signum] = signal.signal(signum, self._handle)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        for signum, handler in self._previous.items():
+            signal.signal(signum, handler)

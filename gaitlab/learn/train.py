@@ -1,0 +1,272 @@
+"""``task=train``: one seeded PPO run (SB3) that resumes, then its 50-trial evaluation.
+
+The run directory follows DESIGN §3. Re-running the same command on an unfinished run
+continues from its newest checkpoint to the same total; a finished run is refused
+unless ``overwrite=true``.
+"""
+
+from __future__ import annotations
+
+import csv
+import shutil
+import time
+from pathlib import Path
+from typing import Callable, Optional
+
+import gymnasium as gym
+import torch
+from omegaconf import OmegaConf
+from stable_baselines3 import PPO
+from stable_baselines3.common.logger import Logger, TensorBoardOutputFormat
+from stable_baselines3.common.utils import set_random_seed
+from stable_baselines3.common.vec_env import VecEnv, VecMonitor, VecNormalize
+
+from gaitlab.config import Config, ConfigError, to_yaml
+from gaitlab.envs.locomotion import LocomotionEnv
+from gaitlab.learn.callbacks import AppendingCSVWriter, EpisodeLog, RolloutCheckpoint, StopOnSignal
+from gaitlab.learn.vec_env import make_vec_env
+from gaitlab.runs import RunPaths, is_done, latest_checkpoint, now_iso, provenance, read_meta, update_meta
+
+ACTIVATION_FNS = {"tanh": torch.nn.Tanh, "relu": torch.nn.ReLU, "elu": torch.nn.ELU, "leaky_relu": torch.nn.LeakyReLU}
+# Keys that may differ between the first launch of a run and its resumption.
+RESUMABLE_DIFFERENCES = ("task", "overwrite", "run_dir", "eval", "rollout", "bench", "train.progress_bar")
+RUN_FILES = ("config.yaml", "meta.json", "train", "tb", "checkpoints", "model.zip", "vecnormalize.pkl", "eval", "done")
+INFO_KEYWORDS = ("x_m", "reached_goal", "fell")
+
+
+def latent_source_for(cfg: Config):
+    """The env's latent source: the frozen VAE encoder when ``env.vision`` is on."""
+    if not cfg.env.vision:
+        return None
+    from gaitlab.vision.encoder import latent_source_for as vision_latent_source
+
+    return vision_latent_source(cfg)
+
+
+def env_factory(cfg: Config, evaluation: bool = False) -> Callable[[], gym.Env]:
+    """A picklable zero-argument constructor of one environment (for worker processes)."""
+
+    def make() -> gym.Env:
+        return LocomotionEnv(cfg, latent_source=latent_source_for(cfg), evaluation=evaluation)
+
+    return make
+
+
+def total_timesteps(cfg: Config) -> int:
+    """Training budget: ``train.total_timesteps`` or the table's ``ppo.total_timesteps``."""
+    return cfg.train.total_timesteps or cfg.ppo.total_timesteps
+
+
+def _flatten(cfg: Config) -> dict[str, object]:
+    container = OmegaConf.to_container(OmegaConf.structured(cfg), resolve=True)
+    flat: dict[str, object] = {}
+
+    def walk(node: object, prefix: str) -> None:
+        if isinstance(node, dict):
+            for key, value in node.items():
+                walk(value, f"{prefix}{key}.")
+        else:
+            flat[prefix[:-1]] = node
+
+    walk(container, "")
+    return flat
+
+
+def config_differences(saved_yaml: str, cfg: Config) -> list[str]:
+    """Keys (outside RESUMABLE_DIFFERENCES) whose values differ between a saved and a new config."""
+    from gaitlab.config import to_config
+
+    saved = to_config(OmegaConf.merge(OmegaConf.structured(Config), OmegaConf.create(saved_yaml)))
+    old, new = _flatten(saved), _flatten(cfg)
+    differing = []
+    for key in sorted(set(old) | set(new)):
+        if any(key == skip or key.startswith(skip + ".") for skip in RESUMABLE_DIFFERENCES):
+            continue
+        if old.get(key) != new.get(key):
+            differing.append(f"{key}: {old.get(key)!r} -> {new.get(key)!r}")
+    return differing
+
+
+def prepare_run_dir(cfg: Config, root: Path) -> Optional[tuple[int, Path, Path]]:
+    """Check the run dir before any long work; returns the checkpoint to resume from, if any."""
+    paths = RunPaths(root)
+    if is_done(root):
+        if not cfg.overwrite:
+            raise ConfigError(
+                f"run_dir: {root} already holds a finished run; evaluate it with task=evaluate "
+                f"run_dir={root}, or add overwrite=true to delete it and train again"
+            )
+        for name in RUN_FILES:
+            target = root / name
+            if target.is_dir():
+                shutil.rmtree(target)
+            elif target.exists():
+                target.unlink()
+    checkpoint = latest_checkpoint(root)
+    if (checkpoint is not None or paths.model.exists()) and paths.config.exists():
+        differences = config_differences(paths.config.read_text(), cfg)
+        if differences:
+            raise ConfigError(
+                f"run_dir: {root} holds an unfinished run with a different config ("
+                + "; ".join(differences)
+                + "); rerun with the same settings to resume, pick another run_dir=, or add overwrite=true"
+            )
+    if checkpoint is None:
+        # Nothing to resume: logs of an attempt that died before its first checkpoint go.
+        for name in ("train", "tb", "eval"):
+            if (root / name).is_dir():
+                shutil.rmtree(root / name)
+    else:
+        truncate_logs(paths, checkpoint[0])
+    return checkpoint
+
+
+def truncate_logs(paths: RunPaths, steps: int) -> None:
+    """Drop log rows written after the checkpoint at ``steps`` (they will be written again)."""
+    for path, column in ((paths.progress, "time/total_timesteps"), (paths.monitor, "timesteps")):
+        if not path.exists() or path.stat().st_size == 0:
+            continue
+        with path.open(newline="") as handle:
+            rows = list(csv.reader(handle))
+        header, body = rows[0], rows[1:]
+        index = header.index(column)
+        kept = [row for row in body if row[index] == "" or int(float(row[index])) <= steps]
+        if len(kept) != len(body):
+            with path.open("w", newline="") as handle:
+                csv.writer(handle).writerows([header, *kept])
+
+
+def build_venv(cfg: Config) -> VecNormalize:
+    """Training envs: n_envs envs (dummy or worker processes), VecMonitor, VecNormalize."""
+    factories = [env_factory(cfg) for _ in range(cfg.train.n_envs)]
+    venv: VecEnv = make_vec_env(factories, cfg.train.vec_env, cfg.train.n_workers)
+    venv = VecMonitor(venv, info_keywords=INFO_KEYWORDS)
+    return VecNormalize(venv, norm_obs=cfg.train.normalize_obs, norm_reward=cfg.train.normalize_reward, gamma=cfg.ppo.gamma)
+
+
+def build_model(cfg: Config, venv: VecNormalize) -> PPO:
+    """PPO with the table's hyperparameters (rollout n_steps split over the envs)."""
+    ppo = cfg.ppo
+    return PPO(
+        "MlpPolicy",
+        venv,
+        n_steps=ppo.n_steps // cfg.train.n_envs,
+        batch_size=ppo.batch_size,
+        learning_rate=ppo.learning_rate,
+        n_epochs=ppo.n_epochs,
+        gamma=ppo.gamma,
+        gae_lambda=ppo.gae_lambda,
+        clip_range=ppo.clip_range,
+        ent_coef=ppo.ent_coef,
+        vf_coef=ppo.vf_coef,
+        max_grad_norm=ppo.max_grad_norm,
+        policy_kwargs={
+            "activation_fn": ACTIVATION_FNS[ppo.activation_fn],
+            "net_arch": {"pi": list(ppo.actor_arch), "vf": list(ppo.critic_arch)},
+        },
+        seed=cfg.seed,
+        device="cpu",
+        verbose=0,
+    )
+
+
+def _load_checkpoint(cfg: Config, checkpoint: tuple[int, Path, Path]) -> tuple[PPO, VecNormalize]:
+    steps, model_path, vecnorm_path = checkpoint
+    venv = build_venv(cfg)
+    try:
+        loaded = VecNormalize.load(str(vecnorm_path), venv.venv)
+        model = PPO.load(str(model_path), env=loaded, device="cpu")
+    except Exception as error:  # a truncated zip or pickle
+        venv.close()
+        raise ConfigError(
+            f"checkpoint: cannot load {model_path.name} / {vecnorm_path.name} ({type(error).__name__}: {error}); "
+            f"delete both files to resume from an older checkpoint, or add overwrite=true to start over"
+        ) from error
+    if model.num_timesteps != steps:
+        raise ConfigError(f"checkpoint: {model_path} says {model.num_timesteps} steps, its name {steps}")
+    return model, loaded
+
+
+def train(cfg: Config, root: Path) -> Path:
+    """Train (or resume) the run in ``root``; writes model.zip + vecnormalize.pkl; returns root."""
+    root.mkdir(parents=True, exist_ok=True)
+    paths = RunPaths(root)
+    checkpoint = prepare_run_dir(cfg, root)
+    torch.set_num_threads(cfg.train.torch_threads)
+    set_random_seed(cfg.seed)
+    budget = total_timesteps(cfg)
+    paths.config.write_text(to_yaml(cfg))
+    meta = read_meta(root)
+    elapsed_before = float(meta.get("train_seconds", 0.0)) if checkpoint else 0.0
+    if meta.get("status") == "trained" and paths.model.exists() and paths.vecnormalize.exists():
+        print(f"gaitlab: {root} is already trained ({meta.get('timesteps_done')} timesteps); evaluating it")
+        return root
+    update_meta(
+        root,
+        **provenance(),
+        status="running",
+        started=meta.get("started", now_iso()) if checkpoint else now_iso(),
+        resumed_from_timesteps=checkpoint[0] if checkpoint else None,
+        total_timesteps=budget,
+    )
+    if checkpoint:
+        model, venv = _load_checkpoint(cfg, checkpoint)
+        venv.seed(cfg.seed + checkpoint[0])  # fresh env RNGs for the resumed segment, still seeded
+    else:
+        venv = build_venv(cfg)
+        model = build_model(cfg, venv)
+    model.set_logger(
+        Logger(str(paths.progress.parent), [AppendingCSVWriter(paths.progress), TensorBoardOutputFormat(str(paths.tensorboard))])
+    )
+    saver = RolloutCheckpoint(paths, cfg.train.checkpoint_every)
+    callbacks = [saver, EpisodeLog(paths.monitor, elapsed_before)]
+    start_steps, start_time = model.num_timesteps, time.monotonic()
+    try:
+        with StopOnSignal(saver):
+            model.learn(
+                total_timesteps=max(budget - model.num_timesteps, 0),
+                callback=callbacks,
+                reset_num_timesteps=checkpoint is None,
+                progress_bar=cfg.train.progress_bar,
+            )
+    except BaseException:
+        _record_stop(paths, saver, model, start_steps, start_time, elapsed_before, "failed")
+        venv.close()
+        raise
+    if saver.stop_signal is not None:
+        _record_stop(paths, saver, model, start_steps, start_time, elapsed_before, "interrupted")
+        venv.close()
+        raise SystemExit(128 + saver.stop_signal)
+    seconds = elapsed_before + time.monotonic() - start_time
+    model.save(str(paths.model))
+    venv.save(str(paths.vecnormalize))
+    venv.close()
+    update_meta(
+        root,
+        status="trained",
+        timesteps_done=int(model.num_timesteps),
+        train_seconds=round(seconds, 1),
+        mean_steps_per_s=round((model.num_timesteps - start_steps) / max(time.monotonic() - start_time, 1e-9), 1),
+        trained=now_iso(),
+    )
+    return root
+
+
+def _record_stop(paths, saver, model, start_steps, start_time, elapsed_before, status) -> None:
+    """Save the last rollout-boundary checkpoint and note why the run stopped."""
+    segment = time.monotonic() - start_time
+    if model.num_timesteps > start_steps:
+        try:
+            saver.save()
+        except Exception as error:  # never mask the reason the run stopped
+            print(f"gaitlab: could not save a checkpoint ({type(error).__name__}: {error})", flush=True)
+    update_meta(
+        paths.root,
+        status=status,
+        timesteps_done=int(saver.boundary),
+        train_seconds=round(elapsed_before + segment, 1),
+        stopped=now_iso(),
+    )
+    print(f"gaitlab: run {status} at {saver.boundary} timesteps; rerun the same command to resume", flush=True)
+
+

@@ -1,0 +1,191 @@
+"""Vectorised envs for training: several envs per worker process (DESIGN §5).
+
+SB3's SubprocVecEnv runs one env per process and pays an IPC round trip per env and
+step; :class:`WorkerPoolVecEnv` runs a block of envs in each of ``n_workers`` processes,
+so one round trip serves the whole block and physics uses every core.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import signal
+from typing import Any, Callable, Optional, Sequence
+
+import gymnasium as gym
+import numpy as np
+from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv
+from stable_baselines3.common.vec_env.base_vec_env import CloudpickleWrapper, VecEnvIndices
+
+EnvFactory = Callable[[], gym.Env]
+
+
+def _step_block(envs: list[gym.Env], actions: np.ndarray) -> tuple:
+    observations, rewards, dones, infos, reset_infos = [], [], [], [], []
+    for env, action in zip(envs, actions):
+        obs, reward, terminated, truncated, info = env.step(action)
+        done = terminated or truncated
+        info["TimeLimit.truncated"] = truncated and not terminated
+        reset_info: dict[str, Any] = {}
+        if done:
+            info["terminal_observation"] = obs
+            obs, reset_info = env.reset()
+        observations.append(obs)
+        rewards.append(reward)
+        dones.append(done)
+        infos.append(info)
+        reset_infos.append(reset_info)
+    return np.stack(observations), np.array(rewards, dtype=np.float32), np.array(dones), infos, reset_infos
+
+
+def _worker(remote: Any, parent_remote: Any, factories: CloudpickleWrapper) -> None:
+    """Worker loop: owns a block of envs and answers the parent's commands."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides how to stop
+    parent_remote.close()
+    import torch
+
+    torch.set_num_threads(1)
+    envs = [factory() for factory in factories.var]
+    try:
+        while True:
+            try:
+                cmd, data = remote.recv()
+            except EOFError:
+                break
+            if cmd == "step":
+                remote.send(_step_block(envs, data))
+            elif cmd == "reset":
+                seeds, options = data
+                results = [
+                    env.reset(seed=seed, **({"options": opt} if opt else {}))
+                    for env, seed, opt in zip(envs, seeds, options)
+                ]
+                remote.send((np.stack([r[0] for r in results]), [r[1] for r in results]))
+            elif cmd == "get_spaces":
+                remote.send((envs[0].observation_space, envs[0].action_space))
+            elif cmd == "get_attr":
+                name, indices = data
+                remote.send([envs[i].get_wrapper_attr(name) for i in indices])
+            elif cmd == "set_attr":
+                name, value, indices = data
+                for i in indices:
+                    setattr(envs[i], name, value)
+                remote.send(None)
+            elif cmd == "env_method":
+                name, args, kwargs, indices = data
+                remote.send([envs[i].get_wrapper_attr(name)(*args, **kwargs) for i in indices])
+            elif cmd == "is_wrapped":
+                wrapper, indices = data
+                from stable_baselines3.common.env_util import is_wrapped
+
+                remote.send([is_wrapped(envs[i], wrapper) for i in indices])
+            elif cmd == "close":
+                break
+            else:
+                raise NotImplementedError(f"unknown worker command {cmd!r}")
+    finally:
+        for env in envs:
+            env.close()
+        remote.close()
+
+
+class WorkerPoolVecEnv(VecEnv):
+    """``len(factories)`` envs split into contiguous blocks over ``n_workers`` processes."""
+
+    def __init__(self, factories: Sequence[EnvFactory], n_workers: int, start_method: str = "fork") -> None:
+        if not 0 < n_workers <= len(factories):
+            raise ValueError(f"n_workers must be in [1, {len(factories)}], got {n_workers}")
+        bounds = np.linspace(0, len(factories), n_workers + 1).round().astype(int)
+        self._blocks = [(int(lo), int(hi)) for lo, hi in zip(bounds[:-1], bounds[1:])]
+        context = mp.get_context(start_method)
+        self._remotes, self._processes = [], []
+        for lo, hi in self._blocks:
+            remote, work_remote = context.Pipe()
+            process = context.Process(
+                target=_worker, args=(work_remote, remote, CloudpickleWrapper(list(factories[lo:hi]))), daemon=True
+            )
+            process.start()
+            work_remote.close()
+            self._remotes.append(remote)
+            self._processes.append(process)
+        self._remotes[0].send(("get_spaces", None))
+        observation_space, action_space = self._remotes[0].recv()
+        self.closed = False
+        super().__init__(len(factories), observation_space, action_space)
+
+    def step_async(self, actions: np.ndarray) -> None:
+        for remote, (lo, hi) in zip(self._remotes, self._blocks):
+            remote.send(("step", actions[lo:hi]))
+
+    def step_wait(self):
+        results = [remote.recv() for remote in self._remotes]
+        obs = np.concatenate([r[0] for r in results])
+        rewards = np.concatenate([r[1] for r in results])
+        dones = np.concatenate([r[2] for r in results])
+        infos = [info for r in results for info in r[3]]
+        self.reset_infos = [info for r in results for info in r[4]]
+        return obs, rewards, dones, infos
+
+    def reset(self):
+        for remote, (lo, hi) in zip(self._remotes, self._blocks):
+            remote.send(("reset", (self._seeds[lo:hi], self._options[lo:hi])))
+        results = [remote.recv() for remote in self._remotes]
+        self.reset_infos = [info for r in results for info in r[1]]
+        self._reset_seeds()
+        self._reset_options()
+        return np.concatenate([r[0] for r in results])
+
+    def close(self) -> None:
+        if self.closed:
+            return
+        for remote in self._remotes:
+            try:
+                remote.send(("close", None))
+            except (BrokenPipeError, EOFError):
+                pass
+        for process in self._processes:
+            process.join(timeout=10)
+            if process.is_alive():
+                process.terminate()
+        self.closed = True
+
+    def _by_worker(self, indices: VecEnvIndices) -> list[tuple[int, list[int]]]:
+        """(worker, local indices) pairs for global env indices, in order."""
+        grouped: dict[int, list[int]] = {}
+        for i in self._get_indices(indices):
+            worker = next(w for w, (lo, hi) in enumerate(self._blocks) if lo <= i < hi)
+            grouped.setdefault(worker, []).append(i - self._blocks[worker][0])
+        return sorted(grouped.items())
+
+    def _ask(self, cmd: str, make_data: Callable[[list[int]], Any], indices: VecEnvIndices) -> list[Any]:
+        groups = self._by_worker(indices)
+        for worker, local in groups:
+            self._remotes[worker].send((cmd, make_data(local)))
+        answers: list[Any] = []
+        for worker, _ in groups:
+            answer = self._remotes[worker].recv()
+            if answer is not None:
+                answers.extend(answer)
+        return answers
+
+    def get_attr(self, attr_name: str, indices: VecEnvIndices = None) -> list[Any]:
+        return self._ask("get_attr", lambda local: (attr_name, local), indices)
+
+    def set_attr(self, attr_name: str, value: Any, indices: VecEnvIndices = None) -> None:
+        self._ask("set_attr", lambda local: (attr_name, value, local), indices)
+
+    def env_method(self, method_name: str, *method_args, indices: VecEnvIndices = None, **method_kwargs) -> list[Any]:
+        return self._ask("env_method", lambda local: (method_name, method_args, method_kwargs, local), indices)
+
+    def env_is_wrapped(self, wrapper_class: type[gym.Wrapper], indices: VecEnvIndices = None) -> list[bool]:
+        return self._ask("is_wrapped", lambda local: (wrapper_class, local), indices)
+
+
+def make_vec_env(
+    factories: Sequence[EnvFactory], kind: str, n_workers: int, start_method: Optional[str] = None
+) -> VecEnv:
+    """A DummyVecEnv (``dummy``) or a :class:`WorkerPoolVecEnv` (``subproc``)."""
+    if kind == "dummy":
+        return DummyVecEnv(list(factories))
+    if kind == "subproc":
+        return WorkerPoolVecEnv(factories, n_workers=min(n_workers, len(factories)), start_method=start_method or "fork")
+    raise ValueError(f"train.vec_env: unknown {kind!r}; choose dummy or subproc")

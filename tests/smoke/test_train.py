@@ -1,0 +1,172 @@
+"""End-to-end runner: train + evaluate on tiny budgets, the run-directory contract,
+resume after a kill, determinism, sweeps and the error cases."""
+
+import json
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from gaitlab.runs import TRIAL_COLUMNS, RunPaths
+
+pytestmark = pytest.mark.slow
+
+TINY = [
+    "ppo.n_steps=256",
+    "ppo.batch_size=64",
+    "ppo.n_epochs=2",
+    "train.n_envs=2",
+    "train.vec_env=dummy",
+    "train.total_timesteps=512",
+    "train.checkpoint_every=256",
+    "train.progress_bar=false",
+    "eval.episodes=2",
+    "eval.time_limit_s=0.5",
+]
+
+
+def gaitlab(*args, check=True, timeout=600, **kwargs):
+    result = subprocess.run(
+        [sys.executable, "-m", "gaitlab", *args], capture_output=True, text=True, timeout=timeout, **kwargs
+    )
+    if check and result.returncode != 0:
+        raise AssertionError(f"exit {result.returncode}\n{result.stdout}\n{result.stderr}")
+    return result
+
+
+def assert_run_contract(root: Path, total: int):
+    paths = RunPaths(root)
+    for path in (paths.config, paths.meta, paths.progress, paths.monitor, paths.model, paths.vecnormalize,
+                 paths.trials, paths.trace, paths.done):
+        assert path.is_file(), path
+    assert any(paths.tensorboard.iterdir())
+    meta = json.loads(paths.meta.read_text())
+    assert meta["timesteps_done"] == total and meta["status"] == "finished"
+    assert meta["git_commit"] and "stable-baselines3" in meta["packages"]
+    assert meta["command"][:3] == ["python", "-m", "gaitlab"]
+    trials = pd.read_csv(paths.trials)
+    assert list(trials.columns) == list(TRIAL_COLUMNS)
+    assert len(trials) == 2 and (trials["seed"] >= 1_000_000).all()
+    trace = pd.read_csv(paths.trace)
+    assert {"t_s", "x_m", "terrain", "f", "phase_rad", "target_hip_FL", "angle_knee_BL"} <= set(trace.columns)
+    assert set(trace["terrain"]) <= {"flat", "ramp"}
+    progress = pd.read_csv(paths.progress)
+    assert progress["time/total_timesteps"].tolist() == list(range(256, total + 1, 256))
+
+
+@pytest.mark.parametrize("env, method", [("plain", "cpg_mod"), ("slope", "direct")])
+def test_train_then_evaluate_writes_the_whole_run_directory(tmp_path, env, method):
+    root = tmp_path / f"{env}-{method}"
+    result = gaitlab(f"env={env}", f"method={method}", *TINY, f"run_dir={root}")
+    assert "success rate" in result.stdout and "mean final pose [m]" in result.stdout
+    assert_run_contract(root, 512)
+    saved = (root / "config.yaml").read_text()
+    assert f"name: {method}" in saved and "${" not in saved  # resolved
+
+
+def test_finished_run_is_refused_without_overwrite_and_kept(tmp_path):
+    root = tmp_path / "run"
+    gaitlab(*TINY, f"run_dir={root}")
+    model_bytes = (root / "model.zip").read_bytes()
+    again = gaitlab(*TINY, f"run_dir={root}", check=False)
+    assert again.returncode == 2 and "overwrite=true" in again.stderr and "Traceback" not in again.stderr
+    assert (root / "model.zip").read_bytes() == model_bytes and (root / "done").exists()
+    gaitlab(*TINY, f"run_dir={root}", "overwrite=true")
+    assert (root / "done").exists()
+
+
+def test_same_seed_twice_gives_identical_trials(tmp_path):
+    for name in ("a", "b"):
+        gaitlab(*TINY, "seed=3", "train.vec_env=subproc", "train.n_workers=2", f"run_dir={tmp_path / name}")
+    first = (tmp_path / "a" / "eval" / "trials.csv").read_text()
+    assert first == (tmp_path / "b" / "eval" / "trials.csv").read_text()
+
+
+def test_resume_after_sigterm_reaches_the_exact_total_without_duplicated_logs(tmp_path):
+    root = tmp_path / "resumed"
+    args = [*TINY, "train.total_timesteps=4096", "train.checkpoint_every=512", f"run_dir={root}"]
+    process = subprocess.Popen([sys.executable, "-m", "gaitlab", *args], stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 300
+    while not list((root / "checkpoints").glob("model_1024_steps.zip")) and time.time() < deadline:
+        time.sleep(0.2)
+    process.send_signal(signal.SIGTERM)
+    _, stderr = process.communicate(timeout=300)
+    assert process.returncode == 128 + signal.SIGTERM, stderr
+    meta = json.loads((root / "meta.json").read_text())
+    assert meta["status"] == "interrupted" and not (root / "done").exists()
+    stopped_at = meta["timesteps_done"]
+    assert 1024 <= stopped_at < 4096 and (root / "checkpoints" / f"model_{stopped_at}_steps.zip").exists()
+
+    gaitlab(*args)
+    meta = json.loads((root / "meta.json").read_text())
+    assert meta["timesteps_done"] == 4096 and meta["resumed_from_timesteps"] == stopped_at
+    progress = pd.read_csv(root / "train" / "progress.csv")
+    assert progress["time/total_timesteps"].tolist() == list(range(256, 4097, 256))
+    monitor = pd.read_csv(root / "train" / "monitor.csv")
+    assert monitor["timesteps"].is_monotonic_increasing and monitor["timesteps"].max() <= 4096
+
+
+def test_resume_with_a_different_config_is_refused(tmp_path):
+    root = tmp_path / "run"
+    gaitlab(*TINY, f"run_dir={root}")
+    (root / "done").unlink()
+    result = gaitlab(*TINY, "ppo.learning_rate=0.001", f"run_dir={root}", check=False)
+    assert result.returncode == 2 and "ppo.learning_rate" in result.stderr
+
+
+def test_corrupt_checkpoint_is_a_clear_error(tmp_path):
+    root = tmp_path / "run"
+    gaitlab(*TINY, f"run_dir={root}")
+    (root / "done").unlink()
+    checkpoint = max((root / "checkpoints").glob("model_*_steps.zip"))
+    checkpoint.write_bytes(b"not a zip")
+    result = gaitlab(*TINY, f"run_dir={root}", check=False)
+    assert result.returncode == 2 and "checkpoint" in result.stderr and checkpoint.name in result.stderr
+
+
+def test_evaluate_task_reevaluates_a_finished_run(tmp_path):
+    root = tmp_path / "run"
+    gaitlab(*TINY, f"run_dir={root}")
+    refused = gaitlab("task=evaluate", f"run_dir={root}", check=False)
+    assert refused.returncode == 2 and "overwrite=true" in refused.stderr
+    result = gaitlab("task=evaluate", f"run_dir={root}", "eval.episodes=3", "eval.time_limit_s=0.5",
+                     "eval.deterministic=false", "overwrite=true")
+    assert "stochastic policy" in result.stdout
+    assert len(pd.read_csv(root / "eval" / "trials.csv")) == 3 and (root / "model.zip").exists()
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["env=slpe"], "env/slpe"),
+        (["train.total_timestep=5"], "train.total_timestep"),
+        (["ppo.learning_rate=abc"], "ppo.learning_rate"),
+        (["train.total_timesteps=0"], "train.total_timesteps: must be positive"),
+        (["ppo.batch_size=4096", "ppo.n_steps=2048"], "ppo.batch_size"),
+        (["train.n_envs=3"], "train.n_envs"),
+        (["task=evaluate", "run_dir=nonexistent/run"], "not a gaitlab run"),
+    ],
+)
+def test_bad_input_fails_fast_with_a_message_naming_it(tmp_path, args, message):
+    start = time.time()
+    result = gaitlab(*args, check=False, cwd=tmp_path)
+    assert result.returncode != 0 and message in result.stderr
+    assert time.time() - start < 60 and not (tmp_path / "outputs" / "plain-cpg" / "seed=0" / "model.zip").exists()
+
+
+def test_evaluate_of_a_directory_that_is_not_a_run(tmp_path):
+    (tmp_path / "empty").mkdir()
+    result = gaitlab("task=evaluate", f"run_dir={tmp_path / 'empty'}", check=False)
+    assert result.returncode == 2 and "not a gaitlab run" in result.stderr
+
+
+def test_joblib_multirun_of_two_jobs_writes_the_sweep_layout(tmp_path):
+    gaitlab("--multirun", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2", "method=cpg,direct",
+            "experiment_name=sweeptest", *TINY, cwd=tmp_path)
+    for method in ("cpg", "direct"):
+        assert (tmp_path / "multirun" / "sweeptest" / f"plain-{method}" / "seed=0" / "done").exists()
