@@ -15,9 +15,14 @@ from omegaconf import DictConfig
 from gaitlab.config import CONF_DIR, Config, ConfigError, register_configs, to_config
 
 
+def in_sweep() -> bool:
+    """Whether this process runs one job of a Hydra ``--multirun``."""
+    return HydraConfig.initialized() and HydraConfig.get().mode == RunMode.MULTIRUN
+
+
 def resolve_run_dir(cfg: Config) -> Path:
     """The run directory: Hydra's job dir in a sweep, else ``run_dir``."""
-    if HydraConfig.initialized() and HydraConfig.get().mode == RunMode.MULTIRUN:
+    if in_sweep():
         return Path(HydraConfig.get().runtime.output_dir)
     if not cfg.run_dir:
         raise ConfigError("run_dir: needs a directory (e.g. run_dir=outputs/plain-cpg/seed=0)")
@@ -28,9 +33,12 @@ def run_train(cfg: Config) -> dict[str, float]:
     """Train (or resume) one run, evaluate it, mark it done; returns the evaluation summary."""
     from gaitlab.learn.evaluate import evaluate, format_summary
     from gaitlab.learn.train import train
-    from gaitlab.runs import mark_done, update_meta
+    from gaitlab.runs import is_done, mark_done, update_meta
 
     root = resolve_run_dir(cfg)
+    if in_sweep() and is_done(root) and not cfg.overwrite:
+        print(f"gaitlab: skipping finished run {root} (add overwrite=true to redo it)")
+        return {}
     cfg = dataclasses.replace(cfg, run_dir=str(root))
     train(cfg, root)
     summary = evaluate(cfg, root)

@@ -11,10 +11,10 @@ ppo:
   n_steps: 2048
   batch_size: 512
 train:
-  total_timesteps: 8192
+  total_timesteps: 65536
   n_envs: 4
   n_workers: 2
-  checkpoint_every: 4096
+  checkpoint_every: 16384
 eval:
   episodes: 5
   time_limit_s: 10.0

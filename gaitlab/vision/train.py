@@ -180,7 +180,7 @@ def train_vae(cfg: Config) -> dict[str, Any]:
             }
             writer.writerow({k: (round(v, 6) if isinstance(v, float) else v) for k, v in row.items()})
             handle.flush()
-            if va["loss"] < best["val_loss_per_image"]:
+            if va["loss"] < best["val_loss_per_image"] or best["epoch"] == 0:  # epoch 1 even if inf/nan
                 best = {"val_loss_per_image": va["loss"], "val_sse_per_image": va["sse"], "val_kld_per_image": va["kld"],
                         "val_loss_thesis_def": va["thesis_def"], "epoch": epoch}
                 meta = {**meta_base, "best_epoch": epoch, "val_loss_per_image": va["loss"],

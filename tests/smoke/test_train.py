@@ -170,3 +170,12 @@ def test_joblib_multirun_of_two_jobs_writes_the_sweep_layout(tmp_path):
             "experiment_name=sweeptest", *TINY, cwd=tmp_path)
     for method in ("cpg", "direct"):
         assert (tmp_path / "multirun" / "sweeptest" / f"plain-{method}" / "seed=0" / "done").exists()
+    again = gaitlab("--multirun", "method=cpg,direct", "experiment_name=sweeptest", *TINY, cwd=tmp_path)
+    assert again.stdout.count("skipping finished run") == 2
+
+
+def test_submitit_local_launcher_runs_a_job(tmp_path):
+    pytest.importorskip("hydra_plugins.hydra_submitit_launcher")
+    gaitlab("--multirun", "hydra/launcher=submitit_local", "hydra.launcher.timeout_min=10",
+            "experiment_name=submitittest", *TINY, cwd=tmp_path)
+    assert (tmp_path / "multirun" / "submitittest" / "plain-cpg" / "seed=0" / "done").exists()
