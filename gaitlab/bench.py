@@ -125,6 +125,20 @@ def run_bench(cfg: Config) -> list[dict[str, object]]:
     console = Console()
     console.print(f"raw stepSimulation (Laikago standing, plain floor): {raw:.0f} steps/s")
     console.print(table)
+    if cfg.bench.train_timesteps > 0:
+        from gaitlab.learn.throughput import training_rows
+
+        training = training_rows(cfg)
+        train_table = Table(title=f"end-to-end PPO training, cpg_mod ({cfg.bench.train_timesteps} steps from scratch)")
+        for column in ("env", "envs/vec_env/workers", "policy steps/s", "x raw physics (1 core)", "hours for 1e7 steps"):
+            train_table.add_column(column, justify="right")
+        for row in training:
+            train_table.add_row(
+                str(row["env"]), str(row["setting"]), f"{row['steps_per_s']:.0f}",
+                f"{float(row['physics_steps_per_s']) / raw:.2f}x", f"{row['hours_for_1e7']:.2f}",
+            )
+        console.print(train_table)
+        rows.extend(training)
     for row in rows:
         if row.get("vision"):
             console.print(

@@ -57,6 +57,19 @@ class SimConfig:
 
 
 @dataclass
+class ControlConfig:
+    """Policy rate: ``action_repeat`` physics steps per action (1 = the thesis's 500 Hz policy).
+
+    An extension beyond the thesis: the CPG and the physics stay at ``sim.frequency_hz``.
+    """
+
+    action_repeat: int = 1
+
+    def __post_init__(self) -> None:
+        _require(self.action_repeat >= 1, "control.action_repeat", f"must be >= 1, got {self.action_repeat}")
+
+
+@dataclass
 class TerrainConfig:
     """Slope path geometry (DESIGN §4.11); the plain env only uses ``lateral_friction``."""
 
@@ -210,14 +223,17 @@ class RolloutConfig:
 
 @dataclass
 class BenchConfig:
-    """``task=bench``: steps timed per measurement."""
+    """``task=bench``: env steps per measurement; PPO training rows as 'n_envs/vec_env/n_workers'."""
 
     steps: int = 3000
     repeats: int = 3
+    train_timesteps: int = 32768
+    train_settings: list[str] = field(default_factory=lambda: ["1/dummy/1", "8/dummy/1", "16/subproc/2"])
 
     def __post_init__(self) -> None:
         _require(self.steps > 0, "bench.steps", "must be positive")
         _require(self.repeats > 0, "bench.repeats", "must be positive")
+        _require(self.train_timesteps >= 0, "bench.train_timesteps", "must be >= 0 (0 skips the training rows)")
 
 
 @dataclass
@@ -271,7 +287,7 @@ class TrainConfig:
     """How a run is executed: budget, vectorisation, checkpoints."""
 
     total_timesteps: Optional[int] = None
-    n_envs: int = 8
+    n_envs: int = 16
     vec_env: str = "subproc"
     n_workers: int = 2
     checkpoint_every: int = 200_000
@@ -415,6 +431,7 @@ class Config:
     method: MethodConfig = field(default_factory=MethodConfig)
     cpg: CPGConfig = field(default_factory=CPGConfig)
     sim: SimConfig = field(default_factory=SimConfig)
+    control: ControlConfig = field(default_factory=ControlConfig)
     ppo: PPOConfig = field(default_factory=PPOConfig)
     train: TrainConfig = field(default_factory=TrainConfig)
     eval: EvalConfig = field(default_factory=EvalConfig)

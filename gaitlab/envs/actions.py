@@ -15,9 +15,14 @@ from gaitlab.config import CPGConfig, MethodConfig
 from gaitlab.sim.robot import STAND_POSE_RAD
 
 
+def clip_unit(action: np.ndarray) -> np.ndarray:
+    """``action`` clipped to [-1, 1] (two ufunc calls: cheaper than np.clip on tiny arrays)."""
+    return np.minimum(np.maximum(action, -1.0), 1.0)
+
+
 def rescale(action: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
     """Map an action in [-1, 1] (clipped) linearly onto [low, high]."""
-    return low + (np.clip(action, -1.0, 1.0) + 1.0) * 0.5 * (high - low)
+    return low + (clip_unit(action) + 1.0) * (0.5 * (high - low))
 
 
 def normalize(value: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
@@ -101,7 +106,7 @@ class ModulatedCPGActions(CPGActions):
 
     def targets(self, action: np.ndarray) -> np.ndarray:
         motor = super().targets(action)
-        return motor + self.residual_rad * np.clip(action[7:15], -1.0, 1.0)
+        return motor + self.residual_rad * clip_unit(action[7:15])
 
 
 def make_action_model(method: MethodConfig, cpg_cfg: CPGConfig, dt_s: float) -> ActionModel:

@@ -20,7 +20,7 @@ from gaitlab.config import Config, ConfigError
 from gaitlab.envs.actions import make_action_model
 from gaitlab.envs.rewards import step_reward
 from gaitlab.sim import terrain, world
-from gaitlab.sim.robot import MOTOR_NAMES, SPAWN_HEIGHT_M, Laikago, RobotState, is_finite
+from gaitlab.sim.robot import MOTOR_NAMES, SPAWN_HEIGHT_M, Laikago, RobotState
 
 # (client id, robot state) -> latent vector of size env.latent_dim
 LatentSource = Callable[[int, RobotState], np.ndarray]
@@ -54,6 +54,7 @@ class LocomotionEnv(gym.Env):
         self.dt_s = 1.0 / cfg.sim.frequency_hz
         self.time_limit_s = env_cfg.eval_time_limit_s if evaluation else env_cfg.time_limit_s
         self.max_steps = int(round(self.time_limit_s / self.dt_s))
+        self.action_repeat = cfg.control.action_repeat
         self.actions = make_action_model(cfg.method, cfg.cpg, self.dt_s)
         self.uses_cpg = self.actions.cpg is not None
         self.latent_source = latent_source if env_cfg.vision else None
@@ -108,40 +109,52 @@ class LocomotionEnv(gym.Env):
         return self._observe(state), self._info(state, fell=False, reached_goal=False, sim_error=False)
 
     def step(self, action: np.ndarray):
-        self._motor_targets[:] = self.actions.targets(np.asarray(action, dtype=np.float64))
-        self.robot.command(self._motor_targets)
-        world.step(self.client)
-        self._step += 1
-        state = self.robot.read()
+        """Hold ``action`` for ``control.action_repeat`` physics steps (1: the thesis's 500 Hz);
+        rewards and reward terms are summed over them."""
+        action = np.asarray(action, dtype=np.float64)
         env_cfg = self.cfg.env
-        x, y = float(state.position_m[0]), float(state.position_m[1])
-        t_s = self._step * self.dt_s
+        reward = progress = angular = penalty = 0.0
+        for _ in range(self.action_repeat):
+            self._motor_targets[:] = self.actions.targets(action)
+            self.robot.command(self._motor_targets)
+            world.step(self.client)
+            self._step += 1
+            state = self.robot.read()
+            x, y = float(state.position_m[0]), float(state.position_m[1])
 
-        sim_error = not is_finite(state) or float(np.linalg.norm(state.velocity_mps)) > env_cfg.max_base_speed_mps
-        reached_goal = not sim_error and x >= env_cfg.goal_m
-        fell = sim_error or (
-            abs(state.rpy_rad[0]) > env_cfg.max_tilt_rad or abs(state.rpy_rad[1]) > env_cfg.max_tilt_rad
-        )
-        backward = x < -env_cfg.max_backward_m
-        off_path = env_cfg.corridor_half_width_m is not None and abs(y) > env_cfg.corridor_half_width_m
-        terminated = bool(reached_goal or fell or backward or off_path)
-        truncated = bool(not terminated and self._step >= self.max_steps)
+            sim_error = not state.finite or state.speed_mps > env_cfg.max_base_speed_mps
+            reached_goal = not sim_error and x >= env_cfg.goal_m
+            fell = sim_error or (
+                abs(state.rpy_rad[0]) > env_cfg.max_tilt_rad or abs(state.rpy_rad[1]) > env_cfg.max_tilt_rad
+            )
+            backward = x < -env_cfg.max_backward_m
+            off_path = env_cfg.corridor_half_width_m is not None and abs(y) > env_cfg.corridor_half_width_m
+            terminated = bool(reached_goal or fell or backward or off_path)
+            truncated = bool(not terminated and self._step >= self.max_steps)
 
-        reward, progress, angular, penalty = step_reward(
-            env_cfg.reward,
-            dx_m=x - self._x_prev if not sim_error else 0.0,
-            dt_s=self.dt_s,
-            body_rate_radps=state.body_rate_radps if not sim_error else (0.0, 0.0, 0.0),
-            done=terminated or truncated,
-            reached_goal=reached_goal,
-            t_s=t_s,
-            t_max_s=self.time_limit_s,
-            x_m=x if not sim_error else self._x_prev,
-            goal_m=env_cfg.goal_m,
-        )
-        self._x_prev = x if not sim_error else self._x_prev
-        if self.latent_source is not None and self._step % env_cfg.latent_every_steps == 0 and not sim_error:
-            self._refresh_latent(state)
+            terms = step_reward(
+                env_cfg.reward,
+                dx_m=x - self._x_prev if not sim_error else 0.0,
+                dt_s=self.dt_s,
+                body_rate_radps=state.body_rate_radps if not sim_error else (0.0, 0.0, 0.0),
+                done=terminated or truncated,
+                reached_goal=reached_goal,
+                t_s=self._step * self.dt_s,
+                t_max_s=self.time_limit_s,
+                x_m=x if not sim_error else self._x_prev,
+                goal_m=env_cfg.goal_m,
+            )
+            reward += terms[0]
+            progress += terms[1]
+            angular += terms[2]
+            penalty += terms[3]
+            if sim_error:
+                break
+            self._x_prev = x
+            if self.latent_source is not None and self._step % env_cfg.latent_every_steps == 0:
+                self._refresh_latent(state)
+            if terminated or truncated:
+                break
         info = self._info(state, fell=fell, reached_goal=reached_goal, sim_error=sim_error)
         info["reward_terms"] = {"progress": progress, "angular": angular, "penalty": penalty}
         info["off_path"] = off_path
@@ -170,7 +183,7 @@ class LocomotionEnv(gym.Env):
             end = 20
         if self.latent_source is not None:
             obs[end:] = self._latent
-        np.clip(obs, self._obs_low, self._obs_high, out=obs)
+        np.minimum(np.maximum(obs, self._obs_low, out=obs), self._obs_high, out=obs)  # Table 3.4 ranges
         return obs.copy()
 
     def _info(self, state: RobotState, *, fell: bool, reached_goal: bool, sim_error: bool) -> dict[str, Any]:

@@ -29,7 +29,11 @@ from gaitlab.runs import RunPaths, is_done, latest_checkpoint, now_iso, provenan
 
 ACTIVATION_FNS = {"tanh": torch.nn.Tanh, "relu": torch.nn.ReLU, "elu": torch.nn.ELU, "leaky_relu": torch.nn.LeakyReLU}
 # Keys that may differ between the first launch of a run and its resumption.
-RESUMABLE_DIFFERENCES = ("task", "overwrite", "run_dir", "eval", "rollout", "bench", "train.progress_bar")
+# A budget may grow on resume (extending an unfinished run); everything that shapes learning must match.
+RESUMABLE_DIFFERENCES = (
+    "task", "overwrite", "run_dir", "eval", "rollout", "bench",
+    "train.progress_bar", "train.checkpoint_every", "train.total_timesteps", "ppo.total_timesteps",
+)
 RUN_FILES = ("config.yaml", "meta.json", "train", "tb", "checkpoints", "model.zip", "vecnormalize.pkl", "eval", "done")
 INFO_KEYWORDS = ("x_m", "reached_goal", "fell")
 

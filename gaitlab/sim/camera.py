@@ -53,21 +53,55 @@ def projection_matrix(cfg: Any) -> tuple[float, ...]:
     return tuple(p.computeProjectionMatrixFOV(cfg.fov_deg, aspect, cfg.near_m, cfg.far_m))
 
 
-def render(client: int, pose: CameraPose, cfg: Any) -> np.ndarray:
-    """RGB frame (height, width, 3) uint8 seen from an arbitrary camera ``pose``."""
-    _, _, rgba, _, _ = p.getCameraImage(
-        cfg.width_px,
-        cfg.height_px,
-        viewMatrix=view_matrix(pose),
-        projectionMatrix=projection_matrix(cfg),
-        renderer=p.ER_TINY_RENDERER,
-        flags=p.ER_NO_SEGMENTATION_MASK,
-        physicsClientId=client,
-    )
+def articulated_bodies(client: int) -> list[int]:
+    """Ids of the bodies with joints (the robot; terrain boxes and the ground have none)."""
+    ids = (p.getBodyUniqueId(i, physicsClientId=client) for i in range(p.getNumBodies(physicsClientId=client)))
+    return [body for body in ids if p.getNumJoints(body, physicsClientId=client) > 0]
+
+
+def _set_transparent(client: int, bodies: Sequence[int]) -> list[tuple[int, int, tuple[float, ...]]]:
+    """Make every visual shape of ``bodies`` fully transparent; returns what to restore."""
+    saved = []
+    for body in bodies:
+        for shape in p.getVisualShapeData(body, physicsClientId=client):
+            link, rgba = shape[1], tuple(shape[7])
+            saved.append((body, link, rgba))
+            p.changeVisualShape(body, link, rgbaColor=[rgba[0], rgba[1], rgba[2], 0.0], physicsClientId=client)
+    return saved
+
+
+def render(client: int, pose: CameraPose, cfg: Any, hidden_bodies: Sequence[int] = ()) -> np.ndarray:
+    """RGB frame (height, width, 3) uint8 seen from an arbitrary camera ``pose``.
+
+    ``hidden_bodies`` are made transparent for this frame only (colours restored after).
+    """
+    saved = _set_transparent(client, hidden_bodies)
+    try:
+        _, _, rgba, _, _ = p.getCameraImage(
+            cfg.width_px,
+            cfg.height_px,
+            viewMatrix=view_matrix(pose),
+            projectionMatrix=projection_matrix(cfg),
+            renderer=p.ER_TINY_RENDERER,
+            flags=p.ER_NO_SEGMENTATION_MASK,
+            physicsClientId=client,
+        )
+    finally:
+        for body, link, colour in saved:
+            p.changeVisualShape(body, link, rgbaColor=list(colour), physicsClientId=client)
     rgba = np.asarray(rgba, dtype=np.uint8).reshape(cfg.height_px, cfg.width_px, 4)
     return np.ascontiguousarray(rgba[:, :, :3])
 
 
-def robot_view(client: int, base_position_m: Sequence[float], base_rpy_rad: Sequence[float], cfg: Any) -> np.ndarray:
-    """RGB frame from the head camera of a base at this pose (e.g. ``RobotState`` fields)."""
-    return render(client, mount_pose(base_position_m, base_rpy_rad, cfg), cfg)
+def robot_view(
+    client: int, base_position_m: Sequence[float], base_rpy_rad: Sequence[float], cfg: Any, hide_robot: bool = True
+) -> np.ndarray:
+    """RGB frame from the head camera of a base at this pose (e.g. ``RobotState`` fields).
+
+    The robot lies outside its own camera's view (the eye is inside the trunk's front and
+    everything nearer than ``near_m`` is clipped; the tests check the frames are identical),
+    so by default it is made transparent while rendering: the CPU renderer then skips its
+    meshes, about 4-6x cheaper per frame here.
+    """
+    hidden = articulated_bodies(client) if hide_robot else ()
+    return render(client, mount_pose(base_position_m, base_rpy_rad, cfg), cfg, hidden)

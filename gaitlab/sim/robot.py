@@ -43,6 +43,8 @@ class RobotState:
     motor_angles_rad: np.ndarray = field(default_factory=lambda: np.zeros(8))
     motor_velocities_radps: np.ndarray = field(default_factory=lambda: np.zeros(8))
     motor_torques_nm: np.ndarray = field(default_factory=lambda: np.zeros(8))
+    finite: bool = True
+    speed_mps: float = 0.0
 
 
 class Laikago:
@@ -104,20 +106,16 @@ class Laikago:
         # Body-frame angular velocity: R^T w (R row-major from the base quaternion).
         r = p.getMatrixFromQuaternion(quaternion)
         wx, wy, wz = angular
-        s.body_rate_radps[0] = r[0] * wx + r[3] * wy + r[6] * wz
-        s.body_rate_radps[1] = r[1] * wx + r[4] * wy + r[7] * wz
-        s.body_rate_radps[2] = r[2] * wx + r[5] * wy + r[8] * wz
+        s.body_rate_radps[:] = (
+            r[0] * wx + r[3] * wy + r[6] * wz,
+            r[1] * wx + r[4] * wy + r[7] * wz,
+            r[2] * wx + r[5] * wy + r[8] * wz,
+        )
         joints = p.getJointStates(self.body, self._motor_joints, physicsClientId=self.client)
-        for i, joint in enumerate(joints):
-            s.motor_angles_rad[i] = joint[0]
-            s.motor_velocities_radps[i] = joint[1]
-            s.motor_torques_nm[i] = joint[3]
+        s.motor_angles_rad[:] = [joint[0] for joint in joints]
+        s.motor_velocities_radps[:] = [joint[1] for joint in joints]
+        s.motor_torques_nm[:] = [joint[3] for joint in joints]
+        # A sum is non-finite iff some term is: one check covers a blown-up simulation.
+        s.finite = math.isfinite(sum(position) + sum(linear) + sum(angular) + sum(s.motor_angles_rad.tolist()))
+        s.speed_mps = math.sqrt(linear[0] * linear[0] + linear[1] * linear[1] + linear[2] * linear[2])
         return s
-
-
-def is_finite(state: RobotState) -> bool:
-    """Whether every reading is a finite number (False means the simulation blew up)."""
-    return bool(
-        math.isfinite(float(state.position_m.sum() + state.velocity_mps.sum() + state.rpy_rad.sum()))
-        and math.isfinite(float(state.body_rate_radps.sum() + state.motor_angles_rad.sum()))
-    )

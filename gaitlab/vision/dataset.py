@@ -165,7 +165,7 @@ def index_row(
     }
 
 
-def _path_seed(seed: int, path: int) -> int:
+def path_seed_for(seed: int, path: int) -> int:
     """A per-path seed derived from the run seed (recorded in the index)."""
     return int(np.random.SeedSequence([seed, path]).generate_state(1)[0])
 
@@ -206,7 +206,7 @@ def collect(cfg: Config) -> dict[str, object]:
         for i in tqdm(range(ccfg.images), desc="collect", unit="img", disable=not ccfg.progress_bar):
             if i % ccfg.images_per_path == 0:
                 path += 1
-                path_seed = _path_seed(cfg.seed, path)
+                path_seed = path_seed_for(cfg.seed, path)
                 rng = np.random.default_rng(path_seed)
                 terrain.remove_bodies(client, bodies)
                 segments = terrain.slope_path(rng, cfg.env.terrain)

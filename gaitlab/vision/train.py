@@ -112,23 +112,25 @@ def evaluate(model: VAE, images: torch.Tensor, cfg: Any) -> dict[str, float]:
 
 @torch.no_grad()
 def reconstruction_grid(model: VAE, images: torch.Tensor, output_activation: str, path: Path) -> None:
-    """Save a PNG: each row holds an input (left) and its reconstruction from mu (right)."""
+    """Save a PNG of (input | reconstruction from mu) pairs, one pair per row, in two columns from 4 up."""
     model.eval()
     recon, _, _ = model(images, sample=False)
     inputs = dataset.to_pixels(images.numpy(), output_activation)
     outputs = dataset.to_pixels(recon.numpy(), output_activation)
-    gap = np.full((inputs.shape[1], 4, 3), 255, dtype=np.uint8)
-    rows = [np.concatenate([a, gap, b], axis=1) for a, b in zip(inputs, outputs)]
-    sep = np.full((4, rows[0].shape[1], 3), 255, dtype=np.uint8)
-    grid = np.concatenate([x for row in rows for x in (row, sep)][:-1], axis=0)
-    # two columns of pairs when there are many rows
-    if len(rows) >= 4:
-        half = (len(rows) + 1) // 2
-        left = np.concatenate([x for row in rows[:half] for x in (row, sep)][:-1], axis=0)
-        right_rows = rows[half:] + [np.full_like(rows[0], 255)] * (half - len(rows[half:]))
-        right = np.concatenate([x for row in right_rows for x in (row, sep)][:-1], axis=0)
-        grid = np.concatenate([left, np.full((left.shape[0], 12, 3), 255, dtype=np.uint8), right], axis=1)
-    dataset.save_png(grid, path)
+    h, w = inputs.shape[1:3]
+    pairs = [np.concatenate([a, np.full((h, 4, 3), 255, np.uint8), b], axis=1) for a, b in zip(inputs, outputs)]
+    columns = 2 if len(pairs) >= 4 else 1
+    per_column = -(-len(pairs) // columns)
+    pairs += [np.full_like(pairs[0], 255)] * (columns * per_column - len(pairs))
+
+    def stack(items: list[np.ndarray], axis: int, gap: int) -> np.ndarray:
+        shape = list(items[0].shape)
+        shape[axis] = gap
+        spacer = np.full(shape, 255, np.uint8)
+        return np.concatenate([x for item in items for x in (item, spacer)][:-1], axis=axis)
+
+    cols = [stack(pairs[c * per_column:(c + 1) * per_column], axis=0, gap=4) for c in range(columns)]
+    dataset.save_png(stack(cols, axis=1, gap=12), path)
 
 
 def _prepare(out: Path, overwrite: bool) -> None:

@@ -50,18 +50,24 @@ def test_frame_is_128x128_rgb_with_sky_above_and_ground_below():
     assert r == g == b
 
 
-def test_robot_is_out_of_its_own_camera_view():
-    cfg = load_config(["env=slope", "method=cpg", "env.vision=false"])
+def test_robot_is_out_of_its_own_camera_view_so_hiding_it_changes_no_pixel():
+    cfg = load_config(["env=slope", "method=cpg_mod", "env.vision=false"])
     env = LocomotionEnv(cfg)
+    actions = np.random.default_rng(0).uniform(-1, 1, size=(300, 15)).astype(np.float32)
     try:
         env.reset(seed=5)
-        for _ in range(100):
-            env.step(np.zeros(7, dtype=np.float32))
-        state = env.robot.read()
-        position, rpy = state.position_m.copy(), state.rpy_rad.copy()
-        with_robot = camera.robot_view(env.client, position, rpy, cfg.env.camera)
-        p.resetBasePositionAndOrientation(env.robot.body, (50.0, 50.0, -5.0), (0, 0, 0, 1), physicsClientId=env.client)
-        without_robot = camera.robot_view(env.client, position, rpy, cfg.env.camera)
+        colours = [shape[7] for shape in p.getVisualShapeData(env.robot.body, physicsClientId=env.client)]
+        for step, action in enumerate(actions, start=1):
+            _, _, terminated, truncated, _ = env.step(action)
+            if step % 60 == 0 or terminated or truncated:
+                state = env.robot.read()
+                shown = camera.robot_view(env.client, state.position_m, state.rpy_rad, cfg.env.camera, hide_robot=False)
+                hidden = camera.robot_view(env.client, state.position_m, state.rpy_rad, cfg.env.camera)
+                assert np.array_equal(shown, hidden), step
+            if terminated or truncated:
+                break
+        assert camera.articulated_bodies(env.client) == [env.robot.body]
+        after = [shape[7] for shape in p.getVisualShapeData(env.robot.body, physicsClientId=env.client)]
+        assert after == colours  # the robot's colours are restored after each frame
     finally:
         env.close()
-    assert np.array_equal(with_robot, without_robot)  # so collection can leave the robot out

@@ -20,7 +20,8 @@ def make_env():
     envs = []
 
     def _make(env_name, method, *overrides, **kwargs):
-        env = LocomotionEnv(load_config([f"env={env_name}", f"method={method}", *overrides]), **kwargs)
+        # vision off unless a test turns it on (the vision env is tested in test_vision_env.py)
+        env = LocomotionEnv(load_config([f"env={env_name}", f"method={method}", "env.vision=false", *overrides]), **kwargs)
         envs.append(env)
         return env
 

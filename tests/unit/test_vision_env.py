@@ -127,3 +127,16 @@ def test_rollout_runs_with_vision(checkpoint):
     cfg = load_config(["env=slope", "method=cpg", "rollout.time_limit_s=0.2", *_vision(checkpoint)])
     summary = run_rollout(cfg)
     assert summary["duration_s"] == pytest.approx(0.2)
+
+
+@pytest.mark.parametrize("method", ["direct", "cpg_mod"])
+def test_gymnasium_and_sb3_checkers_accept_the_vision_env(checkpoint, method):
+    from gymnasium.utils.env_checker import check_env as gym_check_env
+    from stable_baselines3.common.env_checker import check_env as sb3_check_env
+
+    env = gaitlab.envs.make("slope", method, overrides=_vision(checkpoint))
+    try:
+        gym_check_env(env, skip_render_check=True)
+        sb3_check_env(env, warn=False)
+    finally:
+        env.close()
