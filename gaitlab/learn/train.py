@@ -91,15 +91,50 @@ def config_differences(saved_yaml: str, cfg: Config) -> list[str]:
     return differing
 
 
+def _refuse_if_config_differs(paths: RunPaths, cfg: Config, what: str) -> None:
+    differences = config_differences(paths.config.read_text(), cfg)
+    if differences:
+        raise ConfigError(
+            f"run_dir: {paths.root} holds {what} with a different config ("
+            + "; ".join(differences)
+            + "); rerun with the same settings, pick another run_dir=, or add overwrite=true"
+        )
+
+
+def _extension_point(cfg: Config, paths: RunPaths) -> Optional[tuple[int, Path, Path]]:
+    """For a finished run asked for a larger budget: its final model as the resume point."""
+    done_steps = int(read_meta(paths.root).get("timesteps_done") or 0)
+    if total_timesteps(cfg) <= done_steps or not (paths.model.exists() and paths.vecnormalize.exists()):
+        return None
+    _refuse_if_config_differs(paths, cfg, "a finished run")
+    return done_steps, paths.model, paths.vecnormalize
+
+
 def prepare_run_dir(cfg: Config, root: Path) -> Optional[tuple[int, Path, Path]]:
-    """Check the run dir before any long work; returns the checkpoint to resume from, if any."""
+    """Check the run dir before any long work; returns the checkpoint to resume from, if any.
+
+    A finished run is refused, unless ``overwrite=true`` (deleted and retrained) or the
+    budget grew (extended from its final model; its old evaluation moves to
+    ``eval_at_<steps>/``).
+    """
     paths = RunPaths(root)
-    if is_done(root):
-        if not cfg.overwrite:
+    if is_done(root) and not cfg.overwrite:
+        extension = _extension_point(cfg, paths)
+        if extension is None:
             raise ConfigError(
                 f"run_dir: {root} already holds a finished run; evaluate it with task=evaluate "
-                f"run_dir={root}, or add overwrite=true to delete it and train again"
+                f"run_dir={root}, raise train.total_timesteps to extend it, or add overwrite=true "
+                f"to delete it and train again"
             )
+        steps = extension[0]
+        if paths.trials.parent.is_dir():
+            paths.trials.parent.rename(root / f"eval_at_{steps}")
+        paths.done.unlink()
+        update_meta(root, status="extending")
+        print(f"gaitlab: extending finished run {root} from {steps} to {total_timesteps(cfg)} timesteps")
+        truncate_logs(paths, steps)
+        return extension
+    if is_done(root):
         for name in RUN_FILES:
             target = root / name
             if target.is_dir():
@@ -108,13 +143,7 @@ def prepare_run_dir(cfg: Config, root: Path) -> Optional[tuple[int, Path, Path]]
                 target.unlink()
     checkpoint = latest_checkpoint(root)
     if (checkpoint is not None or paths.model.exists()) and paths.config.exists():
-        differences = config_differences(paths.config.read_text(), cfg)
-        if differences:
-            raise ConfigError(
-                f"run_dir: {root} holds an unfinished run with a different config ("
-                + "; ".join(differences)
-                + "); rerun with the same settings to resume, pick another run_dir=, or add overwrite=true"
-            )
+        _refuse_if_config_differs(paths, cfg, "an unfinished run")
     if checkpoint is None:
         # Nothing to resume: logs of an attempt that died before its first checkpoint go.
         for name in ("train", "tb", "eval"):
@@ -242,6 +271,7 @@ def train(cfg: Config, root: Path) -> Path:
         venv.close()
         raise SystemExit(128 + saver.stop_signal)
     seconds = elapsed_before + time.monotonic() - start_time
+    _record_segment(paths, start_steps, int(model.num_timesteps))
     model.save(str(paths.model))
     venv.save(str(paths.vecnormalize))
     venv.close()
@@ -256,6 +286,14 @@ def train(cfg: Config, root: Path) -> Path:
     return root
 
 
+def _record_segment(paths: RunPaths, from_steps: int, to_steps: int) -> None:
+    """Append this process's span of timesteps and its code version to meta.json's segments."""
+    meta = read_meta(paths.root)
+    segment = {"from_timesteps": from_steps, "to_timesteps": to_steps, "git_commit": meta.get("git_commit"),
+               "git_dirty": meta.get("git_dirty"), "ended": now_iso()}
+    update_meta(paths.root, segments=[*meta.get("segments", []), segment])
+
+
 def _record_stop(paths, saver, model, start_steps, start_time, elapsed_before, status) -> None:
     """Save the last rollout-boundary checkpoint and note why the run stopped."""
     segment = time.monotonic() - start_time
@@ -264,6 +302,7 @@ def _record_stop(paths, saver, model, start_steps, start_time, elapsed_before, s
             saver.save()
         except Exception as error:  # never mask the reason the run stopped
             print(f"gaitlab: could not save a checkpoint ({type(error).__name__}: {error})", flush=True)
+    _record_segment(paths, start_steps, int(saver.boundary))
     update_meta(
         paths.root,
         status=status,

@@ -179,3 +179,16 @@ def test_submitit_local_launcher_runs_a_job(tmp_path):
     gaitlab("--multirun", "hydra/launcher=submitit_local", "hydra.launcher.timeout_min=10",
             "experiment_name=submitittest", *TINY, cwd=tmp_path)
     assert (tmp_path / "multirun" / "submitittest" / "plain-cpg" / "seed=0" / "done").exists()
+
+
+def test_raising_the_budget_extends_a_finished_run_from_its_final_model(tmp_path):
+    root = tmp_path / "run"
+    gaitlab(*TINY, f"run_dir={root}")
+    result = gaitlab(*TINY, "train.total_timesteps=1024", f"run_dir={root}")
+    assert "extending finished run" in result.stdout
+    meta = json.loads((root / "meta.json").read_text())
+    assert meta["timesteps_done"] == 1024 and meta["resumed_from_timesteps"] == 512
+    assert [s["to_timesteps"] for s in meta["segments"]] == [512, 1024]
+    assert (root / "eval_at_512" / "trials.csv").exists() and (root / "done").exists()
+    progress = pd.read_csv(root / "train" / "progress.csv")
+    assert progress["time/total_timesteps"].tolist() == [256, 512, 768, 1024]
