@@ -32,11 +32,11 @@ def resolve_run_dir(cfg: Config) -> Path:
 def run_train(cfg: Config) -> dict[str, float]:
     """Train (or resume) one run, evaluate it, mark it done; returns the evaluation summary."""
     from gaitlab.learn.evaluate import evaluate, format_summary
-    from gaitlab.learn.train import train
+    from gaitlab.learn.train import train, wants_more_steps
     from gaitlab.runs import is_done, mark_done, update_meta
 
     root = resolve_run_dir(cfg)
-    if in_sweep() and is_done(root) and not cfg.overwrite:
+    if in_sweep() and is_done(root) and not cfg.overwrite and not wants_more_steps(cfg, root):
         print(f"gaitlab: skipping finished run {root} (add overwrite=true to redo it)")
         return {}
     cfg = dataclasses.replace(cfg, run_dir=str(root))

@@ -101,11 +101,16 @@ def _refuse_if_config_differs(paths: RunPaths, cfg: Config, what: str) -> None:
         )
 
 
+def wants_more_steps(cfg: Config, root: Path) -> bool:
+    """Whether ``cfg``'s budget exceeds the timesteps the run in ``root`` has done."""
+    return total_timesteps(cfg) > int(read_meta(root).get("timesteps_done") or 0)
+
+
 def _extension_point(cfg: Config, paths: RunPaths) -> Optional[tuple[int, Path, Path]]:
     """For a finished run asked for a larger budget: its final model as the resume point."""
-    done_steps = int(read_meta(paths.root).get("timesteps_done") or 0)
-    if total_timesteps(cfg) <= done_steps or not (paths.model.exists() and paths.vecnormalize.exists()):
+    if not wants_more_steps(cfg, paths.root) or not (paths.model.exists() and paths.vecnormalize.exists()):
         return None
+    done_steps = int(read_meta(paths.root)["timesteps_done"])
     _refuse_if_config_differs(paths, cfg, "a finished run")
     return done_steps, paths.model, paths.vecnormalize
 
