@@ -1,0 +1,5 @@
+- method=cpg
+- seed=0
+- experiment=table_4_3
+- train.total_timesteps=3000000
+- train.n_envs=8
