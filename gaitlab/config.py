@@ -259,6 +259,7 @@ class PPOConfig:
     ent_coef: float = 0.0
     vf_coef: float = 0.5
     max_grad_norm: float = 0.5
+    log_std_init: float = 0.0
 
     def __post_init__(self) -> None:
         _require(self.n_steps > 0, "ppo.n_steps", f"must be positive, got {self.n_steps}")

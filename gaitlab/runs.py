@@ -222,3 +222,16 @@ def summarize_trials(trials: pd.DataFrame) -> dict[str, float]:
         "success_rate": float(reached.mean()),
         "trials": int(len(trials)),
     }
+
+
+def read_config(root: Path | str) -> dict[str, Any]:
+    """The run's resolved ``config.yaml`` as a plain nested dict ({} when absent); no validation."""
+    import yaml  # PyYAML, installed with omegaconf; kept local so writers do not need it
+
+    path = RunPaths(Path(root)).config
+    return (yaml.safe_load(path.read_text()) or {}) if path.exists() else {}
+
+
+def load_trace(root: Path | str) -> pd.DataFrame:
+    """``eval/trace.csv`` (one row per control step of one recorded trial) of one run."""
+    return pd.read_csv(RunPaths(Path(root)).trace)

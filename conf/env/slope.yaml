@@ -8,7 +8,7 @@ max_tilt_rad: 0.5
 max_backward_m: 0.5
 corridor_half_width_m: 1.0
 random_cpg_init: true
-vision: false   # the VAE latent (Table 4.1's +16 dims) arrives with the vision issue
+vision: true    # the frozen VAE encoder's mu (vae.checkpoint) as the last 16 observations (Table 4.1)
 latent_dim: 16
 latent_every_steps: 50
 terrain:

@@ -201,6 +201,7 @@ def build_model(cfg: Config, venv: VecNormalize) -> PPO:
         policy_kwargs={
             "activation_fn": ACTIVATION_FNS[ppo.activation_fn],
             "net_arch": {"pi": list(ppo.actor_arch), "vf": list(ppo.critic_arch)},
+            "log_std_init": ppo.log_std_init,
         },
         seed=cfg.seed,
         device="cpu",

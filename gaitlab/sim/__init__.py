@@ -1,4 +1,4 @@
-"""Everything that touches pybullet: world, robot, terrain (and, later, the camera)."""
+"""Everything that touches pybullet: world, robot, terrain, camera."""
 
 import ctypes
 

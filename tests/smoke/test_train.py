@@ -166,11 +166,13 @@ def test_evaluate_of_a_directory_that_is_not_a_run(tmp_path):
 
 
 def test_joblib_multirun_of_two_jobs_writes_the_sweep_layout(tmp_path):
+    # Worker processes forked inside loky workers (DESIGN §2).
     gaitlab("--multirun", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2", "method=cpg,direct",
-            "experiment_name=sweeptest", *TINY, cwd=tmp_path)
+            "experiment_name=sweeptest", *TINY, "train.vec_env=subproc", "train.n_workers=2", cwd=tmp_path)
     for method in ("cpg", "direct"):
         assert (tmp_path / "multirun" / "sweeptest" / f"plain-{method}" / "seed=0" / "done").exists()
-    again = gaitlab("--multirun", "method=cpg,direct", "experiment_name=sweeptest", *TINY, cwd=tmp_path)
+    again = gaitlab("--multirun", "method=cpg,direct", "experiment_name=sweeptest", *TINY,
+                    "train.vec_env=subproc", "train.n_workers=2", cwd=tmp_path)
     assert again.stdout.count("skipping finished run") == 2
 
 

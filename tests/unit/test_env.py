@@ -48,7 +48,8 @@ def test_spaces_follow_table_4_1_without_vision(make_env, env_name, method):
 def test_registered_ids_build_envs_by_method():
     env = gym.make("gaitlab/Slope-v0", method="cpg_mod")
     try:
-        assert env.observation_space.shape == (20,) and env.action_space.shape == (15,)
+        # slope has vision on by default: 20 + the 16-d latent (Table 4.1)
+        assert env.observation_space.shape == (36,) and env.action_space.shape == (15,)
         assert env.unwrapped.cfg.env.terrain.lateral_friction == 0.5
     finally:
         env.close()

@@ -1,0 +1,361 @@
+"""Finished runs -> groups per thesis table and method, statistics, and the thesis's numbers.
+
+A run belongs to a table by its config, not by where it lies: Tables 4.3 / 4.5 / 4.7 are
+``task=train`` runs with ``env.name`` plain / slope / slope and ``ppo.name`` plain / slope /
+slope_small; Table 3.2 is ``task=vae`` runs, one row per ``vae.name``. Runs of one row are
+pooled over seeds only if their configs agree on everything else (see :data:`IGNORED_KEYS`);
+otherwise the row is split and each part is labelled by the keys that differ.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterable, Optional, Sequence
+
+import numpy as np
+import pandas as pd
+from scipy import stats
+
+from gaitlab import runs
+
+REPO = Path(__file__).resolve().parent.parent
+DEFAULT_ROOTS = (REPO / "multirun",)
+DEFAULT_OUT = REPO / "analysis" / "out"
+
+METHODS = ("direct", "cpg", "cpg_mod")
+METHOD_LABELS = {"direct": "PPO", "cpg": "PPO+CPG", "cpg_mod": "PPO+CPG+mod"}
+
+BOOTSTRAP_RESAMPLES = 9999
+BOOTSTRAP_SEED = 20240613  # fixed: the golden test needs identical intervals on every machine
+CONFIDENCE = 0.95
+
+
+@dataclass(frozen=True)
+class TableSpec:
+    """One of the thesis's results tables and where its runs come from."""
+
+    key: str
+    title: str
+    env: str
+    ppo: str
+    command: str
+    # thesis numbers per method: (mean final pose [m], mean goal time [s] or None, success rate)
+    thesis: dict[str, tuple[float, Optional[float], float]]
+
+
+RL_TABLES = (
+    TableSpec(
+        "table_4_3", "Table 4.3: performance metrics of 50 trials in the plain environment", "plain", "plain",
+        "python -m gaitlab --multirun experiment=table_4_3",
+        {"direct": (2.85, None, 0.00), "cpg": (9.88, 11.92, 0.98), "cpg_mod": (8.54, 9.72, 0.78)},
+    ),
+    TableSpec(
+        "table_4_5", "Table 4.5: performance metrics of 50 trials in the slope environment", "slope", "slope",
+        "python -m gaitlab --multirun experiment=table_4_5",
+        {"direct": (2.02, None, 0.00), "cpg": (8.97, 28.17, 0.56), "cpg_mod": (9.07, 21.02, 0.74)},
+    ),
+    TableSpec(
+        "table_4_7", "Table 4.7: performance metrics of 50 trials in the slope environment, smaller policy updates",
+        "slope", "slope_small",
+        "python -m gaitlab --multirun experiment=table_4_7",
+        # The text says 76 % for PPO+CPG; the table says 72 %. We quote the table.
+        {"direct": (0.22, None, 0.00), "cpg": (8.84, 23.76, 0.72), "cpg_mod": (9.58, 22.18, 0.86)},
+    ),
+)
+TABLES = {spec.key: spec for spec in RL_TABLES}
+
+VAE_COMMAND = "python -m gaitlab --multirun experiment=table_3_2   (after: python -m gaitlab task=collect env=slope)"
+# Table 3.2: learning rate, kld weight, batch size, output activation, lowest loss.
+THESIS_3_2 = (
+    (0.005, 0.00025, 32, "tanh", 4135.13),
+    (0.005, 0.001, 16, "tanh", 2188.98),
+    (0.005, 0.00025, 16, "tanh", 2169.08),
+    (0.005, 0.00025, 16, "sigmoid", 2123.24),
+    (0.0005, 0.00025, 16, "sigmoid", 1956.96),
+    (0.0005, 0.00025, 16, "tanh", 1945.38),
+    (0.005, 0.00025, 16, "tanh", 1684.79),
+)
+
+# Keys that may differ between runs pooled into one row: the seed and pure bookkeeping.
+# Sections a task never reads are ignored too (``rollout``, ``bench``, ``collect`` for
+# training; everything outside ``vae`` for a VAE run). Everything else must agree.
+IGNORED_KEYS = (
+    "seed", "run_dir", "experiment_name", "overwrite",
+    "train.progress_bar", "train.checkpoint_every",
+    "vae.out_dir", "vae.export_dir", "vae.progress_bar", "collect.progress_bar",
+)
+IGNORED_SECTIONS = {"train": ("rollout", "bench", "collect"), "vae": ()}
+
+
+@dataclass
+class Run:
+    """One finished run directory with its flattened config and metadata."""
+
+    root: Path
+    base: Path  # the root it was found under (for relative names)
+    config: dict[str, Any]
+    meta: dict[str, Any]
+    flat: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def task(self) -> str:
+        return str(self.config.get("task", "train"))
+
+    @property
+    def seed(self) -> int:
+        return int(self.config.get("seed", 0))
+
+    @property
+    def name(self) -> str:
+        """Path relative to the root it was found under (stable across machines)."""
+        try:
+            rel = self.root.relative_to(self.base)
+        except ValueError:
+            rel = self.root
+        return str(rel) if str(rel) != "." else self.root.name
+
+    def get(self, dotted: str, default: Any = None) -> Any:
+        node: Any = self.config
+        for part in dotted.split("."):
+            if not isinstance(node, dict) or part not in node:
+                return default
+            node = node[part]
+        return node
+
+    @property
+    def deterministic(self) -> bool:
+        """Evaluation policy that produced eval/: meta.json's evaluation, else the config's."""
+        evaluation = self.meta.get("evaluation") or {}
+        if "deterministic" in evaluation and evaluation["deterministic"] is not None:
+            return bool(evaluation["deterministic"])
+        return bool(self.get("eval.deterministic", True))
+
+    @property
+    def sim_hours_per_timestep(self) -> float:
+        """Simulated hours per policy timestep: action_repeat physics steps at sim.frequency_hz."""
+        repeat = int(self.get("control.action_repeat", 1) or 1)
+        hz = float(self.get("sim.frequency_hz", 500) or 500)
+        return repeat / hz / 3600.0
+
+    @property
+    def timesteps(self) -> Optional[int]:
+        done = self.meta.get("timesteps_done")
+        return int(done) if done is not None else None
+
+    @property
+    def commit(self) -> str:
+        commit = (self.meta.get("git_commit") or "unknown")[:10]
+        return commit + ("+dirty" if self.meta.get("git_dirty") else "")
+
+
+def _flatten(node: Any, prefix: str = "") -> dict[str, Any]:
+    flat: dict[str, Any] = {}
+    if isinstance(node, dict):
+        for key, value in node.items():
+            flat.update(_flatten(value, f"{prefix}{key}."))
+    else:
+        flat[prefix[:-1]] = tuple(node) if isinstance(node, list) else node
+    return flat
+
+
+def comparable_config(run: Run, ignore_sections: Sequence[str] = ()) -> dict[str, Any]:
+    """The run's config keys that must agree for pooling (ignored keys and sections dropped)."""
+    flat = _flatten(run.config)
+    flat["eval.deterministic"] = run.deterministic  # a re-evaluation may differ from config.yaml
+    ignored_sections = IGNORED_SECTIONS.get(run.task, ())
+    kept = {}
+    for key, value in flat.items():
+        if key in IGNORED_KEYS or key.split(".")[0] in ignored_sections or key.split(".")[0] in ignore_sections:
+            continue
+        if run.task == "vae" and not (key.startswith("vae.") or key == "task"):
+            continue
+        kept[key] = value
+    return kept
+
+
+def load_runs(roots: Iterable[Path | str]) -> list[Run]:
+    """Every finished (``done``) run under ``roots``, each listed once."""
+    found: dict[Path, Run] = {}
+    for base in roots:
+        base = Path(base)
+        for root in runs.find_runs([base]):
+            resolved = root.resolve()
+            if resolved in found:
+                continue
+            run = Run(root=root, base=base, config=runs.read_config(root), meta=runs.read_meta(root))
+            if not run.config:
+                print(f"analysis: skipping {root}: it has `done` but no config.yaml", file=sys.stderr)
+                continue
+            found[resolved] = run
+    return sorted(found.values(), key=lambda r: (str(r.base), r.name))
+
+
+@dataclass
+class Group:
+    """Runs pooled into one table row: same table, method (or VAE row) and config but seed."""
+
+    table: str
+    key: str  # method name, or vae.name for Table 3.2
+    runs: list[Run]
+    split: str = ""  # "key=value, ..." when the row's runs disagreed and were split
+
+    @property
+    def seeds(self) -> list[int]:
+        return [run.seed for run in self.runs]
+
+    @property
+    def label(self) -> str:
+        base = METHOD_LABELS.get(self.key, self.key)
+        return f"{base} ({self.split})" if self.split else base
+
+    @property
+    def policy(self) -> str:
+        kinds = {("deterministic" if run.deterministic else "stochastic") for run in self.runs}
+        return "/".join(sorted(kinds))
+
+
+def table_of(run: Run) -> Optional[str]:
+    """Which thesis table a run belongs to (``table_3_2``, ``table_4_x``) or None."""
+    if run.task == "vae":
+        return "table_3_2"
+    if run.task != "train":
+        return None
+    for spec in RL_TABLES:
+        if run.get("env.name") == spec.env and run.get("ppo.name") == spec.ppo:
+            return spec.key
+    return None
+
+
+def _format_value(value: Any) -> str:
+    if isinstance(value, tuple):
+        return "[" + ", ".join(_format_value(v) for v in value) + "]"
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if value is None:
+        return "null"
+    return str(value)
+
+
+def split_by_config(table: str, key: str, members: Sequence[Run]) -> list[Group]:
+    """Split runs into groups whose comparable configs agree; label each by the differing keys."""
+    keys = sorted(set().union(*(run.flat.keys() for run in members)))
+    differing = [k for k in keys if len({repr(run.flat.get(k)) for run in members}) > 1]
+    buckets: dict[tuple, list[Run]] = {}
+    for run in members:
+        buckets.setdefault(tuple(repr(run.flat.get(k)) for k in differing), []).append(run)
+    if differing:
+        print(
+            f"analysis: {table} {METHOD_LABELS.get(key, key)}: runs differ in {', '.join(differing)}; "
+            f"not pooled, one row per config",
+            file=sys.stderr,
+        )
+    groups = []
+    for bucket in buckets.values():
+        split = ", ".join(f"{k}={_format_value(bucket[0].flat.get(k))}" for k in differing)
+        groups.append(Group(table, key, _unique_seeds(table, key, bucket), split))
+    return sorted(groups, key=lambda g: g.split)
+
+
+def _unique_seeds(table: str, key: str, bucket: list[Run]) -> list[Run]:
+    """Drop runs repeating a seed with an identical config (e.g. a copied directory)."""
+    kept: dict[int, Run] = {}
+    for run in bucket:
+        if run.seed in kept:
+            print(
+                f"analysis: {table} {key}: {run.name} repeats seed {run.seed} of {kept[run.seed].name} "
+                f"with the same config; counting it once",
+                file=sys.stderr,
+            )
+            continue
+        kept[run.seed] = run
+    return [kept[seed] for seed in sorted(kept)]
+
+
+def group_runs(all_runs: Iterable[Run], training_only: bool = False) -> dict[str, list[Group]]:
+    """Groups per table key, methods in the thesis's order (VAE rows by name).
+
+    ``training_only``: compare configs without ``eval`` (for training curves and sample
+    efficiency, where how a run was evaluated does not matter); copies of one training run
+    that differ only in their evaluation then count once.
+    """
+    all_runs = list(all_runs)
+    for run in all_runs:
+        run.flat = comparable_config(run, ("eval",) if training_only else ())
+    members: dict[tuple[str, str], list[Run]] = {}
+    for run in all_runs:
+        table = table_of(run)
+        if table is None:
+            print(f"analysis: {run.name} matches no thesis table (task={run.task}); left out", file=sys.stderr)
+            continue
+        key = str(run.get("vae.name")) if table == "table_3_2" else str(run.get("method.name"))
+        members.setdefault((table, key), []).append(run)
+    order = {m: i for i, m in enumerate(METHODS)}
+    grouped: dict[str, list[Group]] = {}
+    for (table, key) in sorted(members, key=lambda tk: (tk[0], order.get(tk[1], 99), tk[1])):
+        grouped.setdefault(table, []).extend(split_by_config(table, key, members[(table, key)]))
+    return grouped
+
+
+# ------------------------------------------------------------------------------------------
+# Statistics
+
+
+def bootstrap_ci(values: Sequence[float]) -> tuple[float, float]:
+    """95 % percentile-bootstrap interval of the mean over seeds; NaNs if fewer than 2 values.
+
+    Percentile rather than BCa: with 2-3 seeds BCa's acceleration estimate is undefined or wild.
+    """
+    data = np.asarray([v for v in values if v is not None and math.isfinite(v)], dtype=float)
+    if len(data) < 2:
+        return math.nan, math.nan
+    if np.all(data == data[0]):
+        return float(data[0]), float(data[0])
+    result = stats.bootstrap(
+        (data,), np.mean, n_resamples=BOOTSTRAP_RESAMPLES, confidence_level=CONFIDENCE,
+        method="percentile", rng=np.random.default_rng(BOOTSTRAP_SEED),
+    )
+    return float(result.confidence_interval.low), float(result.confidence_interval.high)
+
+
+def wilson_ci(successes: int, trials: int) -> tuple[float, float]:
+    """95 % Wilson score interval of a success rate from pooled trials."""
+    if trials == 0:
+        return math.nan, math.nan
+    ci = stats.binomtest(int(successes), int(trials)).proportion_ci(confidence_level=CONFIDENCE, method="wilson")
+    return float(ci.low), float(ci.high)
+
+
+def finite_mean(values: Sequence[float]) -> float:
+    """Mean of the finite values (NaN if none)."""
+    data = [v for v in values if v is not None and math.isfinite(v)]
+    return float(np.mean(data)) if data else math.nan
+
+
+# ------------------------------------------------------------------------------------------
+# VAE run files (Table 3.2, Figures 3.3 / 3.4): not in RunPaths, read with pandas / json
+
+
+def vae_losses(run: Run) -> pd.DataFrame:
+    """``losses.csv`` of a VAE run (one row per epoch)."""
+    return pd.read_csv(run.root / "losses.csv")
+
+
+def vae_metrics(run: Run) -> dict[str, Any]:
+    """``metrics.json`` of a VAE run ({} when absent)."""
+    path = run.root / "metrics.json"
+    return json.loads(path.read_text()) if path.exists() else {}
+
+
+def thesis_rows_3_2(run: Run) -> list[int]:
+    """Table 3.2 row numbers (1-7) this VAE run reproduces: by name, else by hyperparameters."""
+    name = str(run.get("vae.name", ""))
+    if name.startswith("table_3_2_row") and name[len("table_3_2_row"):].isdigit():
+        number = int(name[len("table_3_2_row"):])
+        if 1 <= number <= len(THESIS_3_2):
+            return [number]
+    wanted = (run.get("vae.lr"), run.get("vae.kld_weight"), run.get("vae.batch_size"), run.get("vae.output_activation"))
+    return [i + 1 for i, row in enumerate(THESIS_3_2) if tuple(row[:4]) == wanted]

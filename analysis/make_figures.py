@@ -1,0 +1,439 @@
+"""Regenerate the thesis's figures (3.3, 3.4, 3.7, 4.1-4.10) as PNGs from run directories.
+
+    python analysis/make_figures.py                          # the committed multirun/ -> analysis/out/
+    python analysis/make_figures.py multirun outputs --out /tmp/figs
+    python analysis/make_figures.py --only fig_4_1 fig_3_7
+
+Each figure is one function whose inputs are run groups (finished run directories, grouped as
+in the tables: one group per method and config). A figure without runs says which command
+produces them and is skipped; the exit code stays 0.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable, Optional, Sequence
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
+from matplotlib.patches import Patch  # noqa: E402
+from matplotlib.ticker import EngFormatter, MaxNLocator  # noqa: E402
+
+if __package__ in (None, ""):  # run as a script: make `analysis` importable
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from analysis import collect  # noqa: E402
+from analysis.collect import Group, Run  # noqa: E402
+from gaitlab import cpg  # noqa: E402  (pure numpy, no simulator: allowed in analysis/, DESIGN §1)
+from gaitlab import runs  # noqa: E402
+
+METHOD_COLORS = {"direct": "tab:red", "cpg": "tab:blue", "cpg_mod": "tab:green"}
+LEG_COLORS = {"FL": "tab:blue", "FR": "tab:orange", "BL": "tab:green", "BR": "tab:purple"}
+RAMP_GREY = "0.82"
+ENV_WORDS = {"table_4_3": "plain environment", "table_4_5": "slope environment",
+             "table_4_7": "slope environment, smaller policy updates"}
+
+plt.rcParams.update({"font.size": 11, "axes.titlesize": 12, "axes.labelsize": 11, "legend.fontsize": 9,
+                     "figure.dpi": 110, "savefig.dpi": 110, "axes.grid": True, "grid.alpha": 0.3})
+
+
+class Skip(Exception):
+    """A figure has no data; the message says which command produces it."""
+
+
+def _save(fig: plt.Figure, path: Path) -> Path:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, bbox_inches="tight")
+    plt.close(fig)
+    return path
+
+
+def _color(group: Group) -> str:
+    return METHOD_COLORS.get(group.key, "tab:gray")
+
+
+def _line_style(index: int) -> str:
+    return ("-", "--", ":", "-.")[index % 4]
+
+
+# ------------------------------------------------------------------------------------------
+# Figures 3.3 / 3.4: the VAE
+
+
+def best_vae_run(groups: Sequence[Group], need_png: bool = False) -> tuple[Run, float]:
+    """The finished VAE run with the lowest validation loss (thesis def.), optionally with a PNG."""
+    best: Optional[tuple[Run, float]] = None
+    for group in groups:
+        for run in group.runs:
+            if need_png and not (run.root / "reconstructions.png").exists():
+                continue
+            loss = float(collect.vae_losses(run)["val_loss_thesis_def"].min())
+            if best is None or loss < best[1]:
+                best = (run, loss)
+    if best is None:
+        raise Skip(f"no finished VAE run{' with reconstructions.png' if need_png else ''}; "
+                   f"produce them with: {collect.VAE_COMMAND}")
+    return best
+
+
+def fig_3_3(groups: Sequence[Group], path: Path) -> Path:
+    """Figure 3.3: validation inputs (left) and their reconstructions (right) of the best VAE."""
+    run, loss = best_vae_run(groups, need_png=True)
+    image = plt.imread(run.root / "reconstructions.png")
+    height, width = image.shape[:2]
+    pair_w = 128 * 2 + 4  # reconstruction_grid: input | 4 px | reconstruction, columns 12 px apart
+    columns = max(1, (width + 12) // (pair_w + 12))
+    fig, ax = plt.subplots(figsize=(max(4.0, width / 70), max(2.6, height / 70) + 0.8))
+    ax.imshow(image, interpolation="nearest")
+    ticks, labels = [], []
+    for c in range(columns):
+        left = c * (pair_w + 12)
+        ticks += [left + 64, left + 128 + 4 + 64]
+        labels += ["input", "reconstruction"]
+    ax.set_xticks(ticks, labels)
+    ax.xaxis.tick_top()
+    ax.set_yticks([])
+    ax.grid(False)
+    ax.set_title(f"Figure 3.3: validation images and VAE reconstructions (from mu)\n"
+                 f"{run.name}, lowest val. loss {loss:.1f} (thesis def.)", fontsize=10)
+    return _save(fig, path)
+
+
+def fig_3_4(groups: Sequence[Group], path: Path) -> Path:
+    """Figure 3.4: training and validation loss per epoch of the best VAE run (full range, zoom)."""
+    run, _ = best_vae_run(groups)
+    losses = collect.vae_losses(run)
+    best = losses.loc[losses["val_loss_per_image"].idxmin()]
+    values = pd.concat([losses["train_loss_per_image"], losses["val_loss_per_image"]]).to_numpy(dtype=float)
+    finite = values[np.isfinite(values)]
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.4))
+    for ax, zoom in zip(axes, (False, True)):
+        ax.plot(losses["epoch"], losses["train_loss_per_image"], label="training loss", color="tab:blue")
+        ax.plot(losses["epoch"], losses["val_loss_per_image"], label="validation loss", color="tab:orange")
+        ax.axvline(best["epoch"], color="0.4", ls=":", label=f"best epoch {int(best['epoch'])}")
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+        ax.set_xlabel("epoch")
+        if zoom:  # linear, around the best validation loss: spikes clipped
+            ax.set_ylim(0, 4 * float(best["val_loss_per_image"]))
+            ax.set_title("zoom, linear scale (spikes clipped)", fontsize=10)
+        else:
+            if len(finite) and (finite > 0).all() and finite.max() / finite.min() > 30:
+                ax.set_yscale("log")
+            ax.set_title("full range", fontsize=10)
+            ax.set_ylabel("loss per image [Eq 3.1: summed squared\npixel error + kld weight x KL]")
+            ax.legend(loc="upper right")
+    bad = int((~np.isfinite(values)).sum())
+    if bad:
+        axes[0].text(0.01, 0.01, f"{bad} non-finite loss value(s) not drawn", transform=axes[0].transAxes, fontsize=8)
+    fig.suptitle(f"Figure 3.4: VAE training and validation loss, {run.name} (lr {run.get('vae.lr')}, "
+                 f"kld {run.get('vae.kld_weight')}, batch {run.get('vae.batch_size')}, "
+                 f"{run.get('vae.output_activation')})", fontsize=11)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+# ------------------------------------------------------------------------------------------
+# Figure 3.7: the CPG itself
+
+
+FIG_3_7_PARAMS = {"f": 4.0, "A_h": 0.3, "A_st": 0.1, "A_sw": 0.5, "d": 0.75, "o_h": 0.0, "o_k": 0.0}
+
+
+def fig_3_7(path: Path, dt_s: float = 1.0 / 500.0) -> Path:
+    """Figure 3.7: hip and knee commands of the FL leg over two cycles, stance/swing shaded."""
+    params = FIG_3_7_PARAMS
+    periods = 2
+    t = np.arange(0.0, periods / params["f"] + dt_s / 2, dt_s)
+    master = np.mod(2.0 * math.pi * params["f"] * t, 2.0 * math.pi)  # Eq 3.4 at constant f
+    leg_phase = np.array([cpg.leg_phases(p)[0] for p in master])  # FL: offset 0
+    hip, knee = cpg.pattern(leg_phase, params)
+    stance = leg_phase < 2.0 * math.pi * params["d"]  # Eq 3.5: warped phase < pi
+    fig, axes = plt.subplots(2, 1, figsize=(8, 5.2), sharex=True)
+    for ax, values, name in ((axes[0], hip, "hip"), (axes[1], knee, "knee")):
+        _shade(ax, t, stance, {True: ("#b9e4b0", "stance"), False: ("#fbe7a1", "swing")})
+        ax.plot(t, values, color="k", lw=1.8)
+        ax.set_ylabel(f"{name} angle [rad]")
+    axes[1].set_xlabel("time [s]")
+    fig.legend(handles=[Line2D([], [], color="k", lw=1.8, label="motor command (thesis convention)"),
+                        Patch(color="#b9e4b0", label="stance"), Patch(color="#fbe7a1", label="swing")],
+               loc="lower center", ncol=3, bbox_to_anchor=(0.5, -0.04))
+    axes[0].set_title(
+        "Figure 3.7: CPG motor commands of one leg (FL), two cycles, from gaitlab.cpg\n"
+        "f = 4 Hz, d = 0.75, A_h = 0.3, A_st = 0.1, A_sw = 0.5 rad; o_h = o_k = 0 (not given in the thesis)",
+        fontsize=10,
+    )
+    return _save(fig, path)
+
+
+def _shade(ax: plt.Axes, t: np.ndarray, labels: np.ndarray, styles: dict) -> None:
+    """Colour contiguous spans of ``labels`` along time ``t`` (styles: label -> (colour, name))."""
+    labels = np.asarray(labels)
+    if len(t) == 0:
+        return
+    dt = float(np.median(np.diff(t))) if len(t) > 1 else 0.0
+    start = 0
+    for i in range(1, len(labels) + 1):
+        if i == len(labels) or labels[i] != labels[start]:
+            style = styles.get(labels[start].item() if hasattr(labels[start], "item") else labels[start])
+            if style is not None:
+                ax.axvspan(t[start] - dt / 2, t[i - 1] + dt / 2, color=style[0], lw=0, zorder=0)
+            start = i
+
+
+# ------------------------------------------------------------------------------------------
+# Figures 4.1 / 4.5 / 4.9: training reward
+
+
+def _hours_axis(ax: plt.Axes, groups: Sequence[Group]) -> None:
+    """Secondary x axis in simulated hours (timesteps x action_repeat / sim.frequency_hz / 3600)."""
+    factors = {run.sim_hours_per_timestep for g in groups for run in g.runs}
+    if len(factors) != 1:
+        ax.text(0.99, 1.01, "no hours axis: runs differ in control.action_repeat or sim.frequency_hz",
+                transform=ax.transAxes, ha="right", va="bottom", fontsize=8)
+        return
+    factor = factors.pop()
+    top = ax.secondary_xaxis("top", functions=(lambda x: x * factor, lambda h: h / factor))
+    top.set_xlabel("simulated time [h]")
+
+
+def reward_curves(groups: Sequence[Group], table: str, figure: str, path: Path) -> Path:
+    """Mean training reward (rollout/ep_rew_mean) over seeds with a min-max band, per method."""
+    groups = [g for g in groups if g.table == table]
+    if not groups:
+        raise Skip(f"no finished {table} runs; produce them with: {collect.TABLES[table].command}")
+    fig, ax = plt.subplots(figsize=(9.5, 4.8))
+    plotted = 0
+    for index, group in enumerate(groups):
+        curves = []
+        for run in group.runs:
+            if not runs.RunPaths(run.root).progress.exists():
+                continue
+            progress = runs.load_progress(run.root)
+            if "rollout/ep_rew_mean" not in progress.columns:
+                continue
+            curve = progress[["time/total_timesteps", "rollout/ep_rew_mean"]].dropna()
+            if len(curve):
+                curves.append(curve.to_numpy(dtype=float))
+        if not curves:
+            continue
+        grid = np.unique(np.concatenate([c[:, 0] for c in curves]))
+        grid = grid[grid <= min(c[-1, 0] for c in curves)]  # where every seed has data
+        if len(grid) == 0:
+            continue
+        stacked = np.vstack([np.interp(grid, c[:, 0], c[:, 1]) for c in curves])
+        style = _line_style(sum(1 for g in groups[:index] if g.key == group.key))
+        label = f"{group.label} ({len(curves)} seed{'s' if len(curves) > 1 else ''})"
+        ax.plot(grid, stacked.mean(axis=0), color=_color(group), ls=style, lw=1.8, label=label)
+        if len(curves) > 1:
+            ax.fill_between(grid, stacked.min(axis=0), stacked.max(axis=0), color=_color(group), alpha=0.2, lw=0)
+        plotted += 1
+    if not plotted:
+        plt.close(fig)
+        raise Skip(f"{table} runs have no rollout/ep_rew_mean in train/progress.csv yet")
+    ax.set_xlabel("timesteps")
+    ax.set_ylabel("mean training episode reward")
+    ax.xaxis.set_major_formatter(EngFormatter(sep=""))  # 500k, 2M, 10M
+    _hours_axis(ax, groups)
+    ax.legend(title="line: mean over seeds\nband: min-max over seeds", loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    ax.set_title(f"Figure {figure}: training reward, {ENV_WORDS[table]} (Table {table[6]}.{table[8:]} runs)",
+                 fontsize=11)
+    return _save(fig, path)
+
+
+# ------------------------------------------------------------------------------------------
+# Figures 4.2 / 4.6 / 4.10: final positions
+
+
+def final_position_histograms(groups: Sequence[Group], table: str, figure: str, path: Path) -> Path:
+    """One histogram per method of the evaluation trials' final x, trials pooled over seeds."""
+    groups = [g for g in groups if g.table == table and all(runs.RunPaths(r.root).trials.exists() for r in g.runs)]
+    if not groups:
+        raise Skip(f"no finished {table} runs; produce them with: {collect.TABLES[table].command}")
+    finals = [pd.concat([runs.load_trials(run.root)["final_x_m"] for run in g.runs]).to_numpy() for g in groups]
+    goal = float(groups[0].runs[0].get("env.goal_m", 10.0))
+    low = min(0.0, math.floor(min(f.min() for f in finals)))
+    high = max(goal + 1.0, math.ceil(max(f.max() for f in finals)))
+    width = 0.5 if high - low > 4 else (high - low) / 20
+    bins = np.arange(low, high + width, width)
+    fig, axes = plt.subplots(1, len(groups), figsize=(4.2 * len(groups), 3.8), sharey=True, squeeze=False)
+    for ax, group, values in zip(axes[0], groups, finals):
+        ax.hist(values, bins=bins, color=_color(group), edgecolor="white")
+        ax.axvline(goal, color="k", ls="--", lw=1)
+        ax.text(goal, 0.98, f" goal {goal:g} m", transform=ax.get_xaxis_transform(), rotation=90,
+                ha="right", va="top", fontsize=9)
+        ax.set_title(f"{group.label}\n{len(values)} trials, {len(group.runs)} seed(s), {group.policy}", fontsize=10)
+        ax.set_xlabel("final position x [m]")
+    axes[0][0].set_ylabel("trials")
+    axes[0][0].yaxis.set_major_locator(MaxNLocator(integer=True))
+    fig.suptitle(f"Figure {figure}: final position of the evaluation trials, {ENV_WORDS[table]}", fontsize=12)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+# ------------------------------------------------------------------------------------------
+# Figures 4.3 / 4.7 (CPG parameters) and 4.4 / 4.8 (motor positions) of a cpg_mod trace
+
+
+def best_trace(groups: Sequence[Group], tables: Sequence[str]) -> tuple[Run, pd.DataFrame, bool]:
+    """The cpg_mod run whose recorded trial reached the goal fastest (else the longest trial)."""
+    candidates = []
+    for table in tables:
+        for group in groups:
+            if group.table != table or group.key != "cpg_mod":
+                continue
+            for run in group.runs:
+                paths = runs.RunPaths(run.root)
+                if not (paths.trace.exists() and paths.trials.exists()):
+                    continue
+                trials = runs.load_trials(run.root)
+                reached = trials["reached_goal"].astype(bool)
+                # evaluate.py records the fastest successful trial if any, else the longest
+                goal_time = float(trials.loc[reached, "goal_time_s"].min()) if reached.any() else math.inf
+                duration = float(trials["duration_s"].max())
+                candidates.append(((not reached.any(), goal_time, -duration, tables.index(table), run.name), run))
+        if candidates:
+            break
+    if not candidates:
+        commands = " or ".join(collect.TABLES[t].command for t in tables)
+        raise Skip(f"no finished cpg_mod run with eval/trace.csv; produce them with: {commands}")
+    key, run = min(candidates, key=lambda c: c[0])
+    return run, runs.load_trace(run.root), not key[0]
+
+
+def _terrain_background(ax: plt.Axes, trace: pd.DataFrame) -> None:
+    _shade(ax, trace["t_s"].to_numpy(), (trace["terrain"].astype(str) == "ramp").to_numpy(),
+           {True: (RAMP_GREY, "ramp")})
+
+
+def _terrain_legend(trace: pd.DataFrame) -> list:
+    return [Patch(facecolor="white", edgecolor="0.5", label="platform (flat)"),
+            Patch(facecolor=RAMP_GREY, label="ramp")] if (trace["terrain"].astype(str) == "ramp").any() else []
+
+
+def _trace_title(figure: str, what: str, run: Run, success: bool, env_words: str) -> str:
+    status = "successful trial" if success else "no successful trial: the longest one"
+    return f"Figure {figure}: {what}, PPO+CPG+mod, {env_words}\n{run.name} ({status})"
+
+
+def cpg_parameters(groups: Sequence[Group], tables: Sequence[str], figure: str, path: Path) -> Path:
+    """The 7 filtered CPG parameters over time, in three panels (frequency, amplitudes, d and offsets)."""
+    run, trace, success = best_trace(groups, tables)
+    panels = (
+        (("f",), "frequency [Hz]"),
+        (("A_h", "A_st", "A_sw"), "amplitude [rad]"),
+        (("d", "o_h", "o_k"), "d [-], offsets [rad]"),
+    )
+    names = {"f": "f", "A_h": "A_h (hip)", "A_st": "A_st (knee stance)", "A_sw": "A_sw (knee swing)",
+             "d": "d (duty factor)", "o_h": "o_h (hip offset)", "o_k": "o_k (knee offset)"}
+    fig, axes = plt.subplots(3, 1, figsize=(9, 7.5), sharex=True)
+    for ax, (columns, ylabel) in zip(axes, panels):
+        _terrain_background(ax, trace)
+        for column in columns:
+            ax.plot(trace["t_s"], trace[column], lw=1.4, label=names[column])
+        ax.set_ylabel(ylabel)
+        ax.legend(handles=ax.lines + _terrain_legend(trace), loc="upper left", bbox_to_anchor=(1.01, 1.0),
+                  fontsize=8)
+    axes[-1].set_xlabel("time [s]")
+    env_words = "plain environment" if run.get("env.name") == "plain" else "slope environment"
+    axes[0].set_title(_trace_title(figure, "CPG parameters over time", run, success, env_words), fontsize=10)
+    return _save(fig, path)
+
+
+def motor_positions(groups: Sequence[Group], tables: Sequence[str], figure: str, path: Path) -> Path:
+    """Measured hip and knee angles over time, front and back legs in separate panels."""
+    run, trace, success = best_trace(groups, tables)
+    fig, axes = plt.subplots(2, 1, figsize=(9, 6.5), sharex=True)
+    for ax, legs, title in ((axes[0], ("FL", "FR"), "front legs"), (axes[1], ("BL", "BR"), "back legs")):
+        _terrain_background(ax, trace)
+        for leg in legs:
+            ax.plot(trace["t_s"], trace[f"angle_hip_{leg}"], color=LEG_COLORS[leg], lw=1.4, label=f"hip {leg}")
+            ax.plot(trace["t_s"], trace[f"angle_knee_{leg}"], color=LEG_COLORS[leg], lw=1.4, ls="--",
+                    label=f"knee {leg}")
+        ax.set_ylabel(f"{title}: angle [rad]")
+        ax.legend(handles=ax.lines + _terrain_legend(trace), loc="upper left", bbox_to_anchor=(1.01, 1.0),
+                  fontsize=8)
+    axes[-1].set_xlabel("time [s]")
+    env_words = "plain environment" if run.get("env.name") == "plain" else "slope environment"
+    axes[0].set_title(
+        _trace_title(figure, "measured motor positions (URDF angles)", run, success, env_words), fontsize=10)
+    return _save(fig, path)
+
+
+# ------------------------------------------------------------------------------------------
+# Driver
+
+@dataclass
+class Data:
+    """Run groups for the figures: pooled by full config (``evaluated``) or without ``eval`` (``trained``)."""
+
+    evaluated: list[Group]
+    trained: list[Group]
+
+
+FigureFn = Callable[[Data, Path], Path]
+FIGURES: dict[str, FigureFn] = {
+    "fig_3_3": lambda d, p: fig_3_3([g for g in d.evaluated if g.table == "table_3_2"], p),
+    "fig_3_4": lambda d, p: fig_3_4([g for g in d.evaluated if g.table == "table_3_2"], p),
+    "fig_3_7": lambda d, p: fig_3_7(p),
+    "fig_4_1": lambda d, p: reward_curves(d.trained, "table_4_3", "4.1", p),
+    "fig_4_2": lambda d, p: final_position_histograms(d.evaluated, "table_4_3", "4.2", p),
+    "fig_4_3": lambda d, p: cpg_parameters(d.evaluated, ("table_4_3",), "4.3", p),
+    "fig_4_4": lambda d, p: motor_positions(d.evaluated, ("table_4_3",), "4.4", p),
+    "fig_4_5": lambda d, p: reward_curves(d.trained, "table_4_5", "4.5", p),
+    "fig_4_6": lambda d, p: final_position_histograms(d.evaluated, "table_4_5", "4.6", p),
+    # Figures 4.7 / 4.8 sit with Table 4.5 in the thesis; Table 4.7's runs stand in when 4.5 has none.
+    "fig_4_7": lambda d, p: cpg_parameters(d.evaluated, ("table_4_5", "table_4_7"), "4.7", p),
+    "fig_4_8": lambda d, p: motor_positions(d.evaluated, ("table_4_5", "table_4_7"), "4.8", p),
+    "fig_4_9": lambda d, p: reward_curves(d.trained, "table_4_7", "4.9", p),
+    "fig_4_10": lambda d, p: final_position_histograms(d.evaluated, "table_4_7", "4.10", p),
+}
+
+
+def make_figures(roots: Sequence[Path], out: Path, only: Optional[Sequence[str]] = None) -> dict[str, Optional[Path]]:
+    """Draw the selected figures; returns name -> PNG path (None when skipped for lack of data)."""
+    loaded = collect.load_runs(roots)
+    data = Data(*([g for table in collect.group_runs(loaded, training_only=t).values() for g in table]
+                  for t in (False, True)))
+    made: dict[str, Optional[Path]] = {}
+    for name in only or FIGURES:
+        try:
+            made[name] = FIGURES[name](data, out / f"{name}.png")
+            print(f"analysis: wrote {made[name]}", file=sys.stderr)
+        except Skip as reason:
+            made[name] = None
+            stale = out / f"{name}.png"
+            if stale.exists():  # an older PNG would pass for this data's figure
+                stale.unlink()
+            print(f"analysis: skipped {name}: {reason}", file=sys.stderr)
+    return made
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    """CLI entry; returns the exit code (0 even when figures are skipped for lack of runs)."""
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("roots", nargs="*", type=Path, default=list(collect.DEFAULT_ROOTS),
+                        help="directories searched for finished runs (default: the repository's multirun/)")
+    parser.add_argument("--out", type=Path, default=collect.DEFAULT_OUT, help="output directory (analysis/out)")
+    parser.add_argument("--only", nargs="+", metavar="FIG", help=f"figures to draw, of: {' '.join(FIGURES)}")
+    args = parser.parse_args(argv)
+    only = [name for item in (args.only or []) for name in item.split(",") if name]
+    unknown = [name for name in only if name not in FIGURES]
+    if unknown:
+        parser.error(f"unknown figure(s) {', '.join(unknown)}; choose from {', '.join(FIGURES)}")
+    made = make_figures(args.roots, args.out, only or None)
+    print(f"analysis: {sum(p is not None for p in made.values())} of {len(made)} figures written to {args.out}",
+          file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

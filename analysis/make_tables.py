@@ -1,0 +1,466 @@
+"""Regenerate the thesis's tables (3.2, 4.3, 4.5, 4.7) and a sample-efficiency table from runs.
+
+    python analysis/make_tables.py                      # the committed multirun/
+    python analysis/make_tables.py multirun outputs --out /tmp/tables
+    python analysis/make_tables.py --reward-threshold 20000 --success-threshold 0.8
+
+Markdown goes to stdout and ``<out>/<table>.md``; the numbers to ``<out>/<table>.csv``. Only
+runs with ``done`` are read. Each row pools the seeds of one method whose configs agree on
+everything but the seed (and bookkeeping keys, see ``collect.IGNORED_KEYS``); runs that
+disagree become separate rows labelled by the differing keys. Statistics:
+
+- means (final pose, goal time, lowest VAE loss, timesteps to a threshold): the mean over seeds
+  of each seed's value, with a 95 % percentile bootstrap interval over seeds
+  (``scipy.stats.bootstrap``, fixed seed, so the output is reproducible); one seed: no interval;
+- success rate: trials pooled over seeds, with a 95 % Wilson interval.
+
+Sample efficiency (the thesis argues it but never tabulates it), per seed:
+- reward: the first ``time/total_timesteps`` in ``train/progress.csv`` whose
+  ``rollout/ep_rew_mean`` (SB3's mean over the last 100 training episodes) reaches
+  ``--reward-threshold``;
+- success: the ``timesteps`` of the first training episode in ``train/monitor.csv`` at which
+  the rolling rate of ``reached_goal`` over the last ``--success-window`` episodes reaches
+  ``--success-threshold``. Training episodes are shorter than evaluation trials (10 s plain,
+  20 s slope, against 40 s), so this is a training-time proxy of the evaluation success rate;
+- simulated hours = timesteps x ``control.action_repeat`` / ``sim.frequency_hz`` (500 Hz) / 3600.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from pathlib import Path
+from typing import Any, Optional, Sequence
+
+import pandas as pd
+
+if __package__ in (None, ""):  # run as a script: make `analysis` importable
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from analysis import collect  # noqa: E402
+from analysis.collect import Group, TableSpec  # noqa: E402
+from gaitlab import runs  # noqa: E402
+
+DEFAULT_REWARD_THRESHOLD = 10_000.0  # ~2 m of net forward progress per training episode (5000 per metre)
+DEFAULT_SUCCESS_THRESHOLD = 0.5
+DEFAULT_SUCCESS_WINDOW = 100
+
+STATS_NOTE = (
+    "Values are means over seeds of each seed's mean over its trials; [low, high] is a 95 % percentile "
+    "bootstrap interval over seeds (scipy.stats.bootstrap, 9999 resamples, fixed seed; none with one seed). "
+    "Goal time averages successful trials only. Success rates pool the trials of all seeds, with a 95 % "
+    "Wilson interval. The thesis reports one run of 10^7 timesteps, 50 trials."
+)
+
+
+# ------------------------------------------------------------------------------------------
+# Formatting
+
+
+def fmt(value: Optional[float], digits: int = 2) -> str:
+    """A number with ``digits`` decimals (no "-0.00"), or N/A."""
+    if value is None or (isinstance(value, float) and not math.isfinite(value)):
+        return "N/A"
+    text = f"{value:.{digits}f}"
+    return text[1:] if text.startswith("-") and float(text) == 0 else text
+
+
+def fmt_ci(value: float, low: float, high: float, n: int, digits: int = 2, of: Optional[int] = None) -> str:
+    """``value [low, high]`` over n seeds; no interval below two seeds; ``of``: seeds asked."""
+    if not math.isfinite(value):
+        return "N/A"
+    text = fmt(value, digits)
+    if n >= 2 and math.isfinite(low):
+        text += f" [{fmt(low, digits)}, {fmt(high, digits)}]"
+    if of is not None and n < of:
+        return text + f" ({n}/{of} seeds reached)"
+    return text if n >= 2 else text + " (1 seed)"
+
+
+def fmt_int(value: Optional[float]) -> str:
+    return "N/A" if value is None or not math.isfinite(value) else f"{int(round(value)):,}"
+
+
+def fmt_range(values: Sequence[Optional[int]]) -> str:
+    known = sorted({v for v in values if v is not None})
+    if not known:
+        return "?"
+    return f"{known[0]:,}" if len(known) == 1 else f"{known[0]:,}-{known[-1]:,}"
+
+
+def timestep_span(group: Group) -> dict[str, Optional[int]]:
+    """Fewest and most training timesteps (meta.json's timesteps_done) among the group's runs."""
+    known = [run.timesteps for run in group.runs if run.timesteps is not None]
+    return {"timesteps_min": min(known) if known else None, "timesteps_max": max(known) if known else None}
+
+
+def fmt_span(row: dict[str, Any]) -> str:
+    return fmt_range([row["timesteps_min"], row["timesteps_max"]])
+
+
+def markdown_table(headers: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
+    """A GitHub-flavoured markdown table."""
+    lines = ["| " + " | ".join(headers) + " |", "|" + "|".join("---" for _ in headers) + "|"]
+    lines += ["| " + " | ".join(cell.replace("|", "/") for cell in row) + " |" for row in rows]
+    return "\n".join(lines)
+
+
+def seeds_text(seeds: Sequence[int]) -> str:
+    return ", ".join(str(s) for s in seeds)
+
+
+def provenance(group: Group) -> dict[str, str]:
+    return {
+        "runs": ";".join(run.name for run in group.runs),
+        "commits": ";".join(sorted({run.commit for run in group.runs})),
+    }
+
+
+# ------------------------------------------------------------------------------------------
+# Tables 4.3 / 4.5 / 4.7
+
+
+def rl_row(group: Group, spec: TableSpec) -> dict[str, Any]:
+    """Numbers of one row: per-seed means, intervals, pooled success, thesis values."""
+    final_x, goal_time, successes, trials = [], [], 0, 0
+    for run in group.runs:
+        table = runs.load_trials(run.root)
+        reached = table["reached_goal"].astype(bool)
+        final_x.append(float(table["final_x_m"].mean()))
+        goal_time.append(float(table.loc[reached, "goal_time_s"].mean()) if reached.any() else math.nan)
+        successes += int(reached.sum())
+        trials += int(len(table))
+    n = len(group.runs)
+    x_low, x_high = collect.bootstrap_ci(final_x)
+    goal_seeds = [g for g in goal_time if math.isfinite(g)]
+    g_low, g_high = collect.bootstrap_ci(goal_seeds)
+    s_low, s_high = collect.wilson_ci(successes, trials)
+    thesis = spec.thesis.get(group.key, (math.nan, None, math.nan))
+    return {
+        "table": spec.key,
+        "method": group.key,
+        "label": group.label,
+        "split": group.split,
+        "policy": group.policy,
+        "seeds": seeds_text(group.seeds),
+        "n_seeds": n,
+        "trials": trials,
+        **timestep_span(group),
+        "mean_final_x_m": collect.finite_mean(final_x),
+        "mean_final_x_m_ci_low": x_low,
+        "mean_final_x_m_ci_high": x_high,
+        "thesis_mean_final_x_m": thesis[0],
+        "mean_goal_time_s": collect.finite_mean(goal_seeds),
+        "mean_goal_time_s_ci_low": g_low,
+        "mean_goal_time_s_ci_high": g_high,
+        "seeds_with_success": len(goal_seeds),
+        "thesis_mean_goal_time_s": math.nan if thesis[1] is None else thesis[1],
+        "successes": successes,
+        "success_rate": successes / trials if trials else math.nan,
+        "success_rate_ci_low": s_low,
+        "success_rate_ci_high": s_high,
+        "thesis_success_rate": thesis[2],
+        **provenance(group),
+    }
+
+
+def rl_markdown(spec: TableSpec, rows: list[dict[str, Any]]) -> str:
+    """Markdown for one of Tables 4.3 / 4.5 / 4.7."""
+    headers = [
+        "Method", "Eval policy", "Seeds", "Trials", "Timesteps",
+        "Mean final pose [m] [95% CI]", "Thesis", "Mean goal time [s] [95% CI]", "Thesis",
+        "Success rate [95% Wilson]", "Thesis",
+    ]
+    body = []
+    for r in rows:
+        goal = fmt_ci(r["mean_goal_time_s"], r["mean_goal_time_s_ci_low"], r["mean_goal_time_s_ci_high"],
+                      r["seeds_with_success"], of=r["n_seeds"])
+        success = (
+            f"{100 * r['success_rate']:.0f}% ({r['successes']}/{r['trials']}) "
+            f"[{100 * r['success_rate_ci_low']:.0f}%, {100 * r['success_rate_ci_high']:.0f}%]"
+        )
+        body.append([
+            r["label"], r["policy"], r["seeds"], str(r["trials"]), fmt_span(r),
+            fmt_ci(r["mean_final_x_m"], r["mean_final_x_m_ci_low"], r["mean_final_x_m_ci_high"], r["n_seeds"]),
+            fmt(r["thesis_mean_final_x_m"]),
+            goal, fmt(r["thesis_mean_goal_time_s"]),
+            success, f"{100 * r['thesis_success_rate']:.0f}%",
+        ])
+    policies = sorted({r["policy"] for r in rows})
+    notes = (f"Evaluation policy: {', '.join(policies)} (meta.json's evaluation, else the config's "
+             f"eval.deterministic). {STATS_NOTE}")
+    mixed = [r["label"] for r in rows if ";" in r["commits"]]
+    if mixed:
+        notes += f" Rows pooling runs of several code versions (see the csv's commits): {', '.join(mixed)}."
+    return "\n\n".join([f"### {spec.title}", markdown_table(headers, body), notes])
+
+
+# ------------------------------------------------------------------------------------------
+# Table 3.2
+
+
+def vae_row(group: Group) -> dict[str, Any]:
+    """Lowest validation loss over epochs per seed (thesis definition and Eq 3.1 per image)."""
+    lowest, per_image, best_epochs, epochs = [], [], [], []
+    for run in group.runs:
+        losses = collect.vae_losses(run)
+        lowest.append(float(losses["val_loss_thesis_def"].min()))
+        best = losses.loc[losses["val_loss_per_image"].idxmin()]
+        per_image.append(float(best["val_loss_per_image"]))
+        best_epochs.append(int(best["epoch"]))
+        epochs.append(int(losses["epoch"].max()))
+    first = group.runs[0]
+    rows = collect.thesis_rows_3_2(first)
+    low, high = collect.bootstrap_ci(lowest)
+    p_low, p_high = collect.bootstrap_ci(per_image)
+    return {
+        "table": "table_3_2",
+        "row": group.key,
+        "split": group.split,
+        "thesis_rows": ";".join(str(r) for r in rows),
+        "lr": first.get("vae.lr"),
+        "kld_weight": first.get("vae.kld_weight"),
+        "batch_size": first.get("vae.batch_size"),
+        "output_activation": first.get("vae.output_activation"),
+        "seeds": seeds_text(group.seeds),
+        "n_seeds": len(group.runs),
+        "epochs": fmt_range(epochs),
+        "lowest_val_loss_thesis_def": collect.finite_mean(lowest),
+        "lowest_val_loss_thesis_def_ci_low": low,
+        "lowest_val_loss_thesis_def_ci_high": high,
+        "thesis_lowest_loss": ";".join(f"{collect.THESIS_3_2[r - 1][4]:.2f}" for r in rows),
+        "val_loss_per_image": collect.finite_mean(per_image),
+        "val_loss_per_image_ci_low": p_low,
+        "val_loss_per_image_ci_high": p_high,
+        "best_epochs": ";".join(str(e) for e in best_epochs),
+        **provenance(group),
+    }
+
+
+def vae_markdown(rows: list[dict[str, Any]]) -> str:
+    """Markdown for Table 3.2."""
+    headers = [
+        "Row", "lr", "kld weight", "batch size", "output activation", "Seeds", "Epochs",
+        "Lowest val. loss (thesis def.) [95% CI]", "Thesis", "Val. loss per image, Eq 3.1 [95% CI]", "Best epoch",
+    ]
+    body = []
+    for r in rows:
+        thesis_rows = [int(x) for x in r["thesis_rows"].split(";") if x]
+        thesis = r["thesis_lowest_loss"].replace(";", " / ") or "N/A"
+        if len(thesis_rows) > 1:
+            thesis += f" (rows {', '.join(map(str, thesis_rows))})"
+        label = r["row"] + (f" ({r['split']})" if r["split"] else "")
+        body.append([
+            label, str(r["lr"]), str(r["kld_weight"]), str(r["batch_size"]), str(r["output_activation"]),
+            r["seeds"], r["epochs"],
+            fmt_ci(r["lowest_val_loss_thesis_def"], r["lowest_val_loss_thesis_def_ci_low"],
+                   r["lowest_val_loss_thesis_def_ci_high"], r["n_seeds"]),
+            thesis,
+            fmt_ci(r["val_loss_per_image"], r["val_loss_per_image_ci_low"], r["val_loss_per_image_ci_high"],
+                   r["n_seeds"]),
+            r["best_epochs"].replace(";", ", "),
+        ])
+    return "\n\n".join([
+        "### Table 3.2: VAE hyperparameters and their lowest validation loss",
+        markdown_table(headers, body),
+        "Lowest loss: the minimum over epochs of losses.csv's val_loss_thesis_def (the original code's "
+        "definition: squared error summed over a batch of batch_size validation images on [0, 1] pixels, plus "
+        "kld weight x the batch-mean KL), averaged over seeds; per image: Eq 3.1 at the epoch of lowest "
+        "val_loss_per_image. " + STATS_NOTE.split(". ")[0].replace("each seed's mean over its trials",
+                                                                    "each seed's value") + ".",
+    ])
+
+
+# ------------------------------------------------------------------------------------------
+# Sample efficiency
+
+
+def first_reward_crossing(run: collect.Run, threshold: float) -> Optional[int]:
+    """First ``time/total_timesteps`` whose ``rollout/ep_rew_mean`` >= threshold, or None."""
+    if not runs.RunPaths(run.root).progress.exists():
+        return None
+    progress = runs.load_progress(run.root)
+    if "rollout/ep_rew_mean" not in progress.columns:
+        return None
+    hit = progress.loc[progress["rollout/ep_rew_mean"] >= threshold, "time/total_timesteps"]
+    return int(hit.iloc[0]) if len(hit) else None
+
+
+def first_success_crossing(run: collect.Run, threshold: float, window: int) -> Optional[int]:
+    """Timesteps of the first training episode where the rolling ``reached_goal`` rate >= threshold."""
+    if not runs.RunPaths(run.root).monitor.exists():
+        return None
+    monitor = runs.load_monitor(run.root)
+    if monitor.empty:
+        return None
+    monitor = monitor.sort_values("timesteps", kind="stable")
+    rate = monitor["reached_goal"].astype(bool).astype(float).rolling(window, min_periods=window).mean()
+    hit = monitor.loc[rate >= threshold, "timesteps"]
+    return int(hit.iloc[0]) if len(hit) else None
+
+
+def efficiency_row(group: Group, reward: float, success: float, window: int) -> dict[str, Any]:
+    """Timesteps and simulated hours to the reward and success thresholds, over seeds."""
+    row: dict[str, Any] = {
+        "table": group.table, "method": group.key, "label": group.label, "split": group.split,
+        "seeds": seeds_text(group.seeds), "n_seeds": len(group.runs),
+        **timestep_span(group),
+        "reward_threshold": reward, "success_threshold": success, "success_window": window,
+    }
+    for name, crossings in (
+        ("reward", [first_reward_crossing(run, reward) for run in group.runs]),
+        ("success", [first_success_crossing(run, success, window) for run in group.runs]),
+    ):
+        steps = [float(c) for c in crossings if c is not None]
+        hours = [c * run.sim_hours_per_timestep for c, run in zip(crossings, group.runs) if c is not None]
+        low, high = collect.bootstrap_ci(steps)
+        h_low, h_high = collect.bootstrap_ci(hours)
+        row.update({
+            f"{name}_seeds_reached": len(steps),
+            f"{name}_timesteps": collect.finite_mean(steps),
+            f"{name}_timesteps_ci_low": low,
+            f"{name}_timesteps_ci_high": high,
+            f"{name}_sim_hours": collect.finite_mean(hours),
+            f"{name}_sim_hours_ci_low": h_low,
+            f"{name}_sim_hours_ci_high": h_high,
+            f"{name}_per_seed": ";".join("never" if c is None else str(c) for c in crossings),
+        })
+    row.update(provenance(group))
+    return row
+
+
+def efficiency_markdown(spec: TableSpec, rows: list[dict[str, Any]], reward: float, success: float,
+                        window: int) -> str:
+    """Markdown of the sample-efficiency rows of one thesis table's runs."""
+    headers = [
+        "Method", "Seeds", "Budget [timesteps]",
+        f"ep_rew_mean >= {reward:g}: seeds", "timesteps [95% CI]", "sim. hours",
+        f"success rate >= {success:g}: seeds", "timesteps [95% CI]", "sim. hours",
+    ]
+    body = []
+    for r in rows:
+        cells = [r["label"], r["seeds"], fmt_span(r)]
+        for name in ("reward", "success"):
+            reached, n = r[f"{name}_seeds_reached"], r["n_seeds"]
+            steps = r[f"{name}_timesteps"]
+            if reached == 0:
+                cells += [f"0/{n}", "never", "N/A"]
+                continue
+            text = fmt_int(steps)
+            if reached >= 2 and math.isfinite(r[f"{name}_timesteps_ci_low"]):
+                text += f" [{fmt_int(r[f'{name}_timesteps_ci_low'])}, {fmt_int(r[f'{name}_timesteps_ci_high'])}]"
+            cells += [f"{reached}/{n}", text, f"{r[f'{name}_sim_hours']:.3g}"]
+        body.append(cells)
+    return "\n\n".join([
+        f"### Sample efficiency: {spec.title.split(':')[0]} runs ({spec.env}, ppo={spec.ppo})",
+        markdown_table(headers, body),
+    ])
+
+
+EFFICIENCY_NOTE = (
+    "Timesteps to first reach each threshold, mean over the seeds that reached it, with a 95 % percentile "
+    "bootstrap interval over those seeds. Reward: train/progress.csv's rollout/ep_rew_mean (SB3's mean over the "
+    "last 100 training episodes). Success: rolling rate of train/monitor.csv's reached_goal over the last {window} "
+    "training episodes (training episodes are 10 s on plain and 20 s on slope, shorter than the 40 s evaluation "
+    "trials: a lower bound on the evaluation success rate). Simulated hours = timesteps x control.action_repeat / "
+    "sim.frequency_hz / 3600."
+)
+
+
+# ------------------------------------------------------------------------------------------
+# Driver
+
+
+def write(out: Path, key: str, markdown: str, rows: Optional[list[dict[str, Any]]]) -> None:
+    """Write ``<key>.md`` and ``<key>.csv`` (a stale csv goes when there are no rows)."""
+    out.mkdir(parents=True, exist_ok=True)
+    (out / f"{key}.md").write_text(markdown + "\n")
+    csv = out / f"{key}.csv"
+    if rows:
+        pd.DataFrame(rows).to_csv(csv, index=False, float_format="%.6g")
+    elif csv.exists():
+        csv.unlink()
+
+
+def no_runs(title: str, command: str) -> str:
+    return f"### {title}\n\nNo finished runs yet. Produce them with:\n\n    {command}"
+
+
+def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWARD_THRESHOLD,
+                 success: float = DEFAULT_SUCCESS_THRESHOLD, window: int = DEFAULT_SUCCESS_WINDOW) -> str:
+    """Compute every table from the runs under ``roots``, write them to ``out``; returns the markdown."""
+    loaded = collect.load_runs(roots)
+    grouped = collect.group_runs(loaded)
+    training = collect.group_runs(loaded, training_only=True)
+    sections = []
+
+    vae_groups = grouped.get("table_3_2", [])
+    title = "Table 3.2: VAE hyperparameters and their lowest validation loss"
+    if vae_groups:
+        ordered = sorted(vae_groups, key=lambda g: (min(collect.thesis_rows_3_2(g.runs[0]) or [99]), g.key, g.split))
+        rows = [vae_row(g) for g in ordered]
+        markdown = vae_markdown(rows)
+    else:
+        rows, markdown = [], no_runs(title, collect.VAE_COMMAND)
+    write(out, "table_3_2", markdown, rows)
+    sections.append(markdown)
+
+    efficiency_sections, efficiency_rows = [], []
+    for spec in collect.RL_TABLES:
+        groups = grouped.get(spec.key, [])
+        if groups:
+            rows = [rl_row(g, spec) for g in groups]
+            markdown = rl_markdown(spec, rows)
+            eff = [efficiency_row(g, reward, success, window) for g in training.get(spec.key, [])]
+            efficiency_sections.append(efficiency_markdown(spec, eff, reward, success, window))
+            efficiency_rows += eff
+        else:
+            rows, markdown = [], no_runs(spec.title, spec.command)
+        write(out, spec.key, markdown, rows)
+        sections.append(markdown)
+
+    if efficiency_sections:
+        markdown = "\n\n".join(efficiency_sections + [EFFICIENCY_NOTE.format(window=window)])
+    else:
+        markdown = no_runs("Sample efficiency", "python -m gaitlab --multirun experiment=table_4_3   (or table_4_5, table_4_7)")
+    write(out, "sample_efficiency", markdown, efficiency_rows)
+    sections.append(markdown)
+    return "\n\n".join(sections) + "\n"
+
+
+def parse_args(argv: Optional[Sequence[str]] = None) -> argparse.Namespace:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("roots", nargs="*", type=Path, default=list(collect.DEFAULT_ROOTS),
+                        help="directories searched for finished runs (default: the repository's multirun/)")
+    parser.add_argument("--out", type=Path, default=collect.DEFAULT_OUT, help="output directory (analysis/out)")
+    parser.add_argument("--reward-threshold", type=float, default=DEFAULT_REWARD_THRESHOLD,
+                        help="mean training episode reward for the sample-efficiency table (default 10000)")
+    parser.add_argument("--success-threshold", type=float, default=DEFAULT_SUCCESS_THRESHOLD,
+                        help="rolling training success rate in [0, 1] (default 0.5)")
+    parser.add_argument("--success-window", type=int, default=DEFAULT_SUCCESS_WINDOW,
+                        help="training episodes in the rolling success rate (default 100)")
+    args = parser.parse_args(argv)
+    if not 0.0 <= args.success_threshold <= 1.0:
+        parser.error("--success-threshold must be in [0, 1]")
+    if args.success_window < 1:
+        parser.error("--success-window must be >= 1")
+    return args
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    """CLI entry; returns the exit code (0 even when some tables have no runs yet)."""
+    args = parse_args(argv)
+    for root in args.roots:
+        if not root.exists():
+            print(f"analysis: {root} does not exist; no runs from it", file=sys.stderr)
+    print(f"analysis: reading finished runs under {', '.join(map(str, args.roots))}", file=sys.stderr)
+    markdown = build_tables(args.roots, args.out, args.reward_threshold, args.success_threshold, args.success_window)
+    sys.stdout.write(markdown)
+    print(f"analysis: tables written to {args.out}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
