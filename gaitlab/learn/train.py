@@ -36,6 +36,8 @@ RESUMABLE_DIFFERENCES = (
 )
 RUN_FILES = ("config.yaml", "meta.json", "train", "tb", "checkpoints", "model.zip", "vecnormalize.pkl", "eval", "done")
 INFO_KEYWORDS = ("x_m", "reached_goal", "fell")
+# Scalars the training loop reads from step infos; the arrays stay in the worker processes.
+TRAINING_INFO_KEYS = (*INFO_KEYWORDS, "t_s", "y_m", "terrain", "sim_error")
 
 
 def latent_source_for(cfg: Config):
@@ -177,7 +179,7 @@ def truncate_logs(paths: RunPaths, steps: int) -> None:
 def build_venv(cfg: Config) -> VecNormalize:
     """Training envs: n_envs envs (dummy or worker processes), VecMonitor, VecNormalize."""
     factories = [env_factory(cfg) for _ in range(cfg.train.n_envs)]
-    venv: VecEnv = make_vec_env(factories, cfg.train.vec_env, cfg.train.n_workers)
+    venv: VecEnv = make_vec_env(factories, cfg.train.vec_env, cfg.train.n_workers, info_keys=TRAINING_INFO_KEYS)
     venv = VecMonitor(venv, info_keywords=INFO_KEYWORDS)
     return VecNormalize(venv, norm_obs=cfg.train.normalize_obs, norm_reward=cfg.train.normalize_reward, gamma=cfg.ppo.gamma)
 

@@ -19,10 +19,12 @@ from stable_baselines3.common.vec_env.base_vec_env import CloudpickleWrapper, Ve
 EnvFactory = Callable[[], gym.Env]
 
 
-def _step_block(envs: list[gym.Env], actions: np.ndarray) -> tuple:
+def _step_block(envs: list[gym.Env], actions: np.ndarray, info_keys: Optional[tuple[str, ...]]) -> tuple:
     observations, rewards, dones, infos, reset_infos = [], [], [], [], []
     for env, action in zip(envs, actions):
         obs, reward, terminated, truncated, info = env.step(action)
+        if info_keys is not None:  # ship only what the parent reads: pickling infos dominates IPC
+            info = {key: info[key] for key in info_keys if key in info}
         done = terminated or truncated
         info["TimeLimit.truncated"] = truncated and not terminated
         reset_info: dict[str, Any] = {}
@@ -37,7 +39,9 @@ def _step_block(envs: list[gym.Env], actions: np.ndarray) -> tuple:
     return np.stack(observations), np.array(rewards, dtype=np.float32), np.array(dones), infos, reset_infos
 
 
-def _worker(remote: Any, parent_remote: Any, factories: CloudpickleWrapper) -> None:
+def _worker(
+    remote: Any, parent_remote: Any, factories: CloudpickleWrapper, info_keys: Optional[tuple[str, ...]]
+) -> None:
     """Worker loop: owns a block of envs and answers the parent's commands."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides how to stop
     parent_remote.close()
@@ -52,7 +56,7 @@ def _worker(remote: Any, parent_remote: Any, factories: CloudpickleWrapper) -> N
             except EOFError:
                 break
             if cmd == "step":
-                remote.send(_step_block(envs, data))
+                remote.send(_step_block(envs, data, info_keys))
             elif cmd == "reset":
                 seeds, options = data
                 results = [
@@ -89,19 +93,32 @@ def _worker(remote: Any, parent_remote: Any, factories: CloudpickleWrapper) -> N
 
 
 class WorkerPoolVecEnv(VecEnv):
-    """``len(factories)`` envs split into contiguous blocks over ``n_workers`` processes."""
+    """``len(factories)`` envs split into contiguous blocks over ``n_workers`` processes.
 
-    def __init__(self, factories: Sequence[EnvFactory], n_workers: int, start_method: str = "fork") -> None:
+    ``info_keys`` (None: all) limits the step infos sent back to those keys, plus SB3's
+    ``terminal_observation`` and ``TimeLimit.truncated``.
+    """
+
+    def __init__(
+        self,
+        factories: Sequence[EnvFactory],
+        n_workers: int,
+        start_method: str = "fork",
+        info_keys: Optional[Sequence[str]] = None,
+    ) -> None:
         if not 0 < n_workers <= len(factories):
             raise ValueError(f"n_workers must be in [1, {len(factories)}], got {n_workers}")
         bounds = np.linspace(0, len(factories), n_workers + 1).round().astype(int)
         self._blocks = [(int(lo), int(hi)) for lo, hi in zip(bounds[:-1], bounds[1:])]
         context = mp.get_context(start_method)
+        keys = tuple(info_keys) if info_keys is not None else None
         self._remotes, self._processes = [], []
         for lo, hi in self._blocks:
             remote, work_remote = context.Pipe()
             process = context.Process(
-                target=_worker, args=(work_remote, remote, CloudpickleWrapper(list(factories[lo:hi]))), daemon=True
+                target=_worker,
+                args=(work_remote, remote, CloudpickleWrapper(list(factories[lo:hi])), keys),
+                daemon=True,
             )
             process.start()
             work_remote.close()
@@ -181,11 +198,17 @@ class WorkerPoolVecEnv(VecEnv):
 
 
 def make_vec_env(
-    factories: Sequence[EnvFactory], kind: str, n_workers: int, start_method: Optional[str] = None
+    factories: Sequence[EnvFactory],
+    kind: str,
+    n_workers: int,
+    start_method: Optional[str] = None,
+    info_keys: Optional[Sequence[str]] = None,
 ) -> VecEnv:
-    """A DummyVecEnv (``dummy``) or a :class:`WorkerPoolVecEnv` (``subproc``)."""
+    """A DummyVecEnv (``dummy``) or a :class:`WorkerPoolVecEnv` (``subproc``, sending ``info_keys``)."""
     if kind == "dummy":
         return DummyVecEnv(list(factories))
     if kind == "subproc":
-        return WorkerPoolVecEnv(factories, n_workers=min(n_workers, len(factories)), start_method=start_method or "fork")
+        return WorkerPoolVecEnv(
+            factories, n_workers=min(n_workers, len(factories)), start_method=start_method or "fork", info_keys=info_keys
+        )
     raise ValueError(f"train.vec_env: unknown {kind!r}; choose dummy or subproc")

@@ -57,3 +57,19 @@ def test_worker_pool_forwards_attributes_and_methods_by_index(cfg):
 def test_make_vec_env_rejects_unknown_kinds(cfg):
     with pytest.raises(ValueError, match="train.vec_env"):
         make_vec_env([env_factory(cfg)], "threads", 1)
+
+
+def test_worker_pool_sends_only_the_requested_info_keys(cfg):
+    pool = WorkerPoolVecEnv([env_factory(cfg) for _ in range(2)], n_workers=2, info_keys=("x_m", "fell"))
+    try:
+        pool.reset()
+        saw_terminal = False
+        for _ in range(120):  # past the 100-step episodes: terminal infos keep SB3's keys
+            _, _, dones, infos = pool.step(np.zeros((2, 7), dtype=np.float32))
+            for done, info in zip(dones, infos):
+                assert {"x_m", "fell", "TimeLimit.truncated"} <= info.keys() <= {
+                    "x_m", "fell", "TimeLimit.truncated", "terminal_observation"}
+                saw_terminal |= bool(done) and "terminal_observation" in info
+        assert saw_terminal
+    finally:
+        pool.close()
