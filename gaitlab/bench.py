@@ -27,7 +27,7 @@ def raw_physics_rate(cfg: Config, steps: int) -> float:
     client = world.connect(cfg.sim)
     try:
         terrain.build_plain(client, cfg.env.terrain)
-        robot = Laikago(client, cfg.sim)
+        robot = Laikago(client, cfg.sim, visuals=False)  # as in the env
         robot.reset((0.0, 0.0, 0.48), STAND_POSE_RAD)
         for _ in range(200):  # settle onto the floor
             p.stepSimulation(physicsClientId=client)

@@ -72,7 +72,8 @@ class LocomotionEnv(gym.Env):
         self._latent = np.zeros(env_cfg.latent_dim, dtype=np.float32)
 
         self.client = world.connect(cfg.sim)
-        self.robot = Laikago(self.client, cfg.sim)
+        # the env never draws its robot (no render modes; the head camera hides it)
+        self.robot = Laikago(self.client, cfg.sim, visuals=False)
         self.segments: tuple[terrain.Segment, ...] = terrain.plain_floor()
         self._terrain_bodies: list[int] = []
         if env_cfg.name == "plain":

@@ -179,7 +179,9 @@ def truncate_logs(paths: RunPaths, steps: int) -> None:
 def build_venv(cfg: Config) -> VecNormalize:
     """Training envs: n_envs envs (dummy or worker processes), VecMonitor, VecNormalize."""
     factories = [env_factory(cfg) for _ in range(cfg.train.n_envs)]
-    venv: VecEnv = make_vec_env(factories, cfg.train.vec_env, cfg.train.n_workers, info_keys=TRAINING_INFO_KEYS)
+    venv: VecEnv = make_vec_env(
+        factories, cfg.train.vec_env, cfg.train.n_workers, info_keys=TRAINING_INFO_KEYS, spin_ms=cfg.train.worker_spin_ms
+    )
     venv = VecMonitor(venv, info_keywords=INFO_KEYWORDS)
     return VecNormalize(venv, norm_obs=cfg.train.normalize_obs, norm_reward=cfg.train.normalize_reward, gamma=cfg.ppo.gamma)
 

@@ -8,7 +8,9 @@ so one round trip serves the whole block and physics uses every core.
 from __future__ import annotations
 
 import multiprocessing as mp
+import os
 import signal
+import time
 from typing import Any, Callable, Optional, Sequence
 
 import gymnasium as gym
@@ -39,8 +41,25 @@ def _step_block(envs: list[gym.Env], actions: np.ndarray, info_keys: Optional[tu
     return np.stack(observations), np.array(rewards, dtype=np.float32), np.array(dones), infos, reset_infos
 
 
+def _wait_for_command(remote: Any, spin_s: float) -> None:
+    """Poll ``remote`` for up to ``spin_s``, yielding the CPU between polls, before a blocking read.
+
+    On a VM a vCPU that goes idle is descheduled by the host and wakes up late: blocking at
+    once cost about 2 ms per step here whenever the parent computed for more than ~1 ms
+    between steps (``benchmarks/ipc_wakeup.py``). Spinning keeps the vCPU awake through the
+    parent's policy inference; ``sched_yield`` hands the core to any other runnable process.
+    """
+    deadline = time.perf_counter() + spin_s
+    while not remote.poll() and time.perf_counter() < deadline:
+        os.sched_yield()
+
+
 def _worker(
-    remote: Any, parent_remote: Any, factories: CloudpickleWrapper, info_keys: Optional[tuple[str, ...]]
+    remote: Any,
+    parent_remote: Any,
+    factories: CloudpickleWrapper,
+    info_keys: Optional[tuple[str, ...]],
+    spin_s: float = 0.0,
 ) -> None:
     """Worker loop: owns a block of envs and answers the parent's commands."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides how to stop
@@ -51,6 +70,8 @@ def _worker(
     envs = [factory() for factory in factories.var]
     try:
         while True:
+            if spin_s > 0:
+                _wait_for_command(remote, spin_s)
             try:
                 cmd, data = remote.recv()
             except EOFError:
@@ -96,7 +117,8 @@ class WorkerPoolVecEnv(VecEnv):
     """``len(factories)`` envs split into contiguous blocks over ``n_workers`` processes.
 
     ``info_keys`` (None: all) limits the step infos sent back to those keys, plus SB3's
-    ``terminal_observation`` and ``TimeLimit.truncated``.
+    ``terminal_observation`` and ``TimeLimit.truncated``. Workers poll for a command for
+    ``spin_ms`` before blocking (see :func:`_wait_for_command`; 0 blocks at once).
     """
 
     def __init__(
@@ -105,7 +127,10 @@ class WorkerPoolVecEnv(VecEnv):
         n_workers: int,
         start_method: str = "fork",
         info_keys: Optional[Sequence[str]] = None,
+        spin_ms: float = 0.0,
     ) -> None:
+        if spin_ms < 0:
+            raise ValueError(f"spin_ms must be >= 0, got {spin_ms}")
         if not 0 < n_workers <= len(factories):
             raise ValueError(f"n_workers must be in [1, {len(factories)}], got {n_workers}")
         bounds = np.linspace(0, len(factories), n_workers + 1).round().astype(int)
@@ -117,7 +142,7 @@ class WorkerPoolVecEnv(VecEnv):
             remote, work_remote = context.Pipe()
             process = context.Process(
                 target=_worker,
-                args=(work_remote, remote, CloudpickleWrapper(list(factories[lo:hi])), keys),
+                args=(work_remote, remote, CloudpickleWrapper(list(factories[lo:hi])), keys, spin_ms / 1000),
                 daemon=True,
             )
             process.start()
@@ -203,12 +228,17 @@ def make_vec_env(
     n_workers: int,
     start_method: Optional[str] = None,
     info_keys: Optional[Sequence[str]] = None,
+    spin_ms: float = 0.0,
 ) -> VecEnv:
     """A DummyVecEnv (``dummy``) or a :class:`WorkerPoolVecEnv` (``subproc``, sending ``info_keys``)."""
     if kind == "dummy":
         return DummyVecEnv(list(factories))
     if kind == "subproc":
         return WorkerPoolVecEnv(
-            factories, n_workers=min(n_workers, len(factories)), start_method=start_method or "fork", info_keys=info_keys
+            factories,
+            n_workers=min(n_workers, len(factories)),
+            start_method=start_method or "fork",
+            info_keys=info_keys,
+            spin_ms=spin_ms,
         )
     raise ValueError(f"train.vec_env: unknown {kind!r}; choose dummy or subproc")

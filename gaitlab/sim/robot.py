@@ -48,11 +48,18 @@ class RobotState:
 
 
 class Laikago:
-    """One Laikago in a pybullet client, driven by POSITION_CONTROL on 8 hip/knee motors."""
+    """One Laikago in a pybullet client, driven by POSITION_CONTROL on 8 hip/knee motors.
 
-    def __init__(self, client: int, cfg: SimConfig) -> None:
+    ``visuals=False`` skips the visual meshes (collision shapes and inertias are the URDF's
+    either way, so the dynamics are identical): about 190 MB less per client, for worlds
+    that never draw the robot.
+    """
+
+    def __init__(self, client: int, cfg: SimConfig, visuals: bool = True) -> None:
         self.client = client
         flags = p.URDF_USE_SELF_COLLISION if cfg.self_collision else 0
+        if not visuals:
+            flags |= p.URDF_IGNORE_VISUAL_SHAPES
         self.body = p.loadURDF(
             URDF_LORES if cfg.lores_meshes else URDF,
             [0.0, 0.0, SPAWN_HEIGHT_M],

@@ -13,8 +13,8 @@ from gaitlab.envs.locomotion import LocomotionEnv
 from gaitlab.rollout import run_rollout
 from gaitlab.sim import camera
 from gaitlab.vision import dataset
-from gaitlab.vision.encoder import VisionLatent, latent_source_for
-from gaitlab.vision.vae import VAE, checkpoint_dict
+from gaitlab.vision.encoder import VisionLatent, for_inference, latent_source_for
+from gaitlab.vision.vae import VAE, Encoder, checkpoint_dict
 
 torch.set_num_threads(1)
 DIMS = {"direct": 28, "cpg": 36, "cpg_mod": 36}  # Table 4.1 with the 16-d latent
@@ -140,3 +140,27 @@ def test_gymnasium_and_sb3_checkers_accept_the_vision_env(checkpoint, method):
         sb3_check_env(env, warn=False)
     finally:
         env.close()
+
+
+def test_inference_encoder_gives_the_trained_encoders_mu_and_logvar():
+    """Folding BatchNorm (with non-trivial running statistics) into the convs keeps the outputs."""
+    torch.manual_seed(3)
+    encoder = Encoder(16)
+    for module in encoder.modules():
+        if isinstance(module, torch.nn.BatchNorm2d):
+            module.running_mean.uniform_(-0.5, 0.5)
+            module.running_var.uniform_(0.5, 2.0)
+            module.weight.data.uniform_(0.5, 1.5)
+            module.bias.data.uniform_(-0.2, 0.2)
+    encoder.eval()
+    fast = for_inference(encoder)
+    images = torch.rand(3, 3, 128, 128) * 2 - 1
+    with torch.no_grad():
+        expected = encoder(images)
+        got = fast(images.contiguous(memory_format=torch.channels_last))
+    for e, g in zip(expected, got):
+        assert e.abs().max() > 1e-2  # a real signal, not zeros
+        torch.testing.assert_close(g, e, rtol=1e-4, atol=1e-4)
+    assert not any(isinstance(m, torch.nn.BatchNorm2d) for m in fast.modules())
+    assert all(not p.requires_grad for p in fast.parameters())
+    assert any(p.requires_grad for p in encoder.parameters())  # the original is left untouched
