@@ -85,7 +85,7 @@ THESIS_3_2 = (
 # training; everything outside ``vae`` for a VAE run). Everything else must agree.
 IGNORED_KEYS = (
     "seed", "run_dir", "experiment_name", "overwrite",
-    "train.progress_bar", "train.checkpoint_every",
+    "train.progress_bar", "train.checkpoint_every", "train.worker_spin_ms", "train.update_threads",
     "vae.out_dir", "vae.export_dir", "vae.progress_bar", "collect.progress_bar",
 )
 IGNORED_SECTIONS = {"train": ("rollout", "bench", "collect"), "vae": ()}

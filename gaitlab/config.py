@@ -296,6 +296,7 @@ class TrainConfig:
     normalize_reward: bool = True
     progress_bar: bool = True
     torch_threads: int = 1
+    update_threads: int = 2
     worker_spin_ms: float = 5.0
 
     def __post_init__(self) -> None:
@@ -310,6 +311,7 @@ class TrainConfig:
         _require(self.n_workers > 0, "train.n_workers", "must be positive")
         _require(self.checkpoint_every > 0, "train.checkpoint_every", "must be positive (timesteps)")
         _require(self.torch_threads > 0, "train.torch_threads", "must be positive")
+        _require(self.update_threads > 0, "train.update_threads", "must be positive")
         _require(self.worker_spin_ms >= 0, "train.worker_spin_ms", "must be >= 0 (0: workers block at once)")
 
 

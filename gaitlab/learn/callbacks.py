@@ -12,6 +12,7 @@ import time
 from pathlib import Path
 from typing import Any, Optional
 
+import torch
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.logger import KVWriter
 from stable_baselines3.common.vec_env import VecNormalize
@@ -169,3 +170,30 @@ class StopOnSignal:
     def __exit__(self, *exc: object) -> None:
         for signum, handler in self._previous.items():
             signal.signal(signum, handler)
+
+
+class UpdateThreads(BaseCallback):
+    """Gives PPO's gradient updates ``update_threads`` torch threads and rollouts ``rollout_threads``.
+
+    During an update the worker processes have nothing to simulate, so a second thread
+    uses an otherwise idle core; during rollouts torch keeps to ``rollout_threads`` so it
+    never competes with the physics (DESIGN §5: oversubscribed threads stalled a run).
+    SB3 calls ``on_rollout_end`` right before each update and ``on_rollout_start`` after it.
+    """
+
+    def __init__(self, update_threads: int, rollout_threads: int) -> None:
+        super().__init__()
+        self.update_threads = update_threads
+        self.rollout_threads = rollout_threads
+
+    def _on_rollout_start(self) -> None:
+        torch.set_num_threads(self.rollout_threads)
+
+    def _on_rollout_end(self) -> None:
+        torch.set_num_threads(self.update_threads)
+
+    def _on_step(self) -> bool:
+        return True
+
+    def _on_training_end(self) -> None:
+        torch.set_num_threads(self.rollout_threads)

@@ -7,6 +7,7 @@ import time
 import torch
 
 from gaitlab.config import Config, ConfigError, load_config
+from gaitlab.learn.callbacks import UpdateThreads
 from gaitlab.learn.train import build_model, build_venv
 
 
@@ -26,7 +27,7 @@ def training_rate(cfg: Config, timesteps: int) -> float:
     try:
         model = build_model(cfg, venv)
         start = time.perf_counter()
-        model.learn(timesteps)
+        model.learn(timesteps, callback=UpdateThreads(cfg.train.update_threads, cfg.train.torch_threads))
         return model.num_timesteps / (time.perf_counter() - start)
     finally:
         venv.close()

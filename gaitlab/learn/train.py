@@ -23,7 +23,7 @@ from stable_baselines3.common.vec_env import VecEnv, VecMonitor, VecNormalize
 
 from gaitlab.config import Config, ConfigError, to_yaml
 from gaitlab.envs.locomotion import LocomotionEnv
-from gaitlab.learn.callbacks import AppendingCSVWriter, EpisodeLog, RolloutCheckpoint, StopOnSignal
+from gaitlab.learn.callbacks import AppendingCSVWriter, EpisodeLog, RolloutCheckpoint, StopOnSignal, UpdateThreads
 from gaitlab.learn.vec_env import make_vec_env
 from gaitlab.runs import RunPaths, is_done, latest_checkpoint, now_iso, provenance, read_meta, update_meta
 
@@ -33,6 +33,7 @@ ACTIVATION_FNS = {"tanh": torch.nn.Tanh, "relu": torch.nn.ReLU, "elu": torch.nn.
 RESUMABLE_DIFFERENCES = (
     "task", "overwrite", "run_dir", "eval", "rollout", "bench",
     "train.progress_bar", "train.checkpoint_every", "train.total_timesteps", "ppo.total_timesteps",
+    "train.worker_spin_ms", "train.update_threads",
 )
 RUN_FILES = ("config.yaml", "meta.json", "train", "tb", "checkpoints", "model.zip", "vecnormalize.pkl", "eval", "done")
 INFO_KEYWORDS = ("x_m", "reached_goal", "fell")
@@ -262,7 +263,8 @@ def train(cfg: Config, root: Path) -> Path:
         Logger(str(paths.progress.parent), [AppendingCSVWriter(paths.progress), TensorBoardOutputFormat(str(paths.tensorboard))])
     )
     saver = RolloutCheckpoint(paths, cfg.train.checkpoint_every)
-    callbacks = [saver, EpisodeLog(paths.monitor, elapsed_before)]
+    callbacks = [saver, EpisodeLog(paths.monitor, elapsed_before),
+                 UpdateThreads(cfg.train.update_threads, cfg.train.torch_threads)]
     start_steps, start_time = model.num_timesteps, time.monotonic()
     try:
         with StopOnSignal(saver):
