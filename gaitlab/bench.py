@@ -129,13 +129,19 @@ def run_bench(cfg: Config) -> list[dict[str, object]]:
         from gaitlab.learn.throughput import training_rows
 
         training = training_rows(cfg)
+        # the machine is shared: the ratios use raw physics measured before and after the rows
+        raw_after = float(np.median([raw_physics_rate(cfg, cfg.bench.steps) for _ in range(cfg.bench.repeats)]))
+        console.print(f"raw stepSimulation before / after the training rows: {raw:.0f} / {raw_after:.0f} steps/s")
+        raw = (raw + raw_after) / 2
         train_table = Table(title=f"end-to-end PPO training, cpg_mod ({cfg.bench.train_timesteps} steps from scratch)")
-        for column in ("env", "envs/vec_env/workers", "policy steps/s", "x raw physics (1 core)", "hours for 1e7 steps"):
+        for column in ("env", "envs/vec_env/workers", "policy steps/s", "x raw physics (1 core, mean)",
+                       "hours for 1e7 steps"):
             train_table.add_column(column, justify="right")
         for row in training:
+            row["x_raw_physics"] = float(row["physics_steps_per_s"]) / raw
             train_table.add_row(
                 str(row["env"]), str(row["setting"]), f"{row['steps_per_s']:.0f}",
-                f"{float(row['physics_steps_per_s']) / raw:.2f}x", f"{row['hours_for_1e7']:.2f}",
+                f"{row['x_raw_physics']:.2f}x", f"{row['hours_for_1e7']:.2f}",
             )
         console.print(train_table)
         rows.extend(training)

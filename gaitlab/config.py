@@ -228,7 +228,7 @@ class BenchConfig:
     steps: int = 3000
     repeats: int = 3
     train_timesteps: int = 32768
-    train_settings: list[str] = field(default_factory=lambda: ["1/dummy/1", "8/dummy/1", "16/subproc/2"])
+    train_settings: list[str] = field(default_factory=lambda: ["1/dummy/1", "8/dummy/1", "16/subproc/2", "32/subproc/2"])
 
     def __post_init__(self) -> None:
         _require(self.steps > 0, "bench.steps", "must be positive")
@@ -288,7 +288,7 @@ class TrainConfig:
     """How a run is executed: budget, vectorisation, checkpoints."""
 
     total_timesteps: Optional[int] = None
-    n_envs: int = 16
+    n_envs: int = 32
     vec_env: str = "subproc"
     n_workers: int = 2
     checkpoint_every: int = 200_000

@@ -14,9 +14,10 @@ def cfg():
     return load_config(["method=cpg", "env.time_limit_s=0.2"])
 
 
-def test_worker_pool_matches_dummy_vec_env_step_for_step(cfg):
+@pytest.mark.parametrize("spin_ms", [0.0, 5.0])
+def test_worker_pool_matches_dummy_vec_env_step_for_step(cfg, spin_ms):
     factories = [env_factory(cfg) for _ in range(5)]
-    pool, dummy = WorkerPoolVecEnv(factories, n_workers=2), DummyVecEnv(factories)
+    pool, dummy = WorkerPoolVecEnv(factories, n_workers=2, spin_ms=spin_ms), DummyVecEnv(factories)
     try:
         assert pool.num_envs == 5 and pool.observation_space == dummy.observation_space
         pool.seed(40)
@@ -52,6 +53,11 @@ def test_worker_pool_forwards_attributes_and_methods_by_index(cfg):
         assert pool.env_is_wrapped(DummyVecEnv) == [False, False, False]
     finally:
         pool.close()
+
+
+def test_worker_pool_rejects_a_negative_spin_time(cfg):
+    with pytest.raises(ValueError, match="spin_ms"):
+        WorkerPoolVecEnv([env_factory(cfg)], n_workers=1, spin_ms=-1.0)
 
 
 def test_make_vec_env_rejects_unknown_kinds(cfg):
