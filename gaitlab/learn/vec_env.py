@@ -45,8 +45,8 @@ def _wait_for_command(remote: Any, spin_s: float) -> None:
     """Poll ``remote`` for up to ``spin_s``, yielding the CPU between polls, before a blocking read.
 
     On a VM a vCPU that goes idle is descheduled by the host and wakes up late: blocking at
-    once cost about 2 ms per step here whenever the parent computed for more than ~1 ms
-    between steps (``benchmarks/ipc_wakeup.py``). Spinning keeps the vCPU awake through the
+    once cost 1-2 ms per step here whenever the parent computed for about 1 ms between
+    steps (``benchmarks/ipc_wakeup.py``). Spinning keeps the vCPU awake through the
     parent's policy inference; ``sched_yield`` hands the core to any other runnable process.
     """
     deadline = time.perf_counter() + spin_s

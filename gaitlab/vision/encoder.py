@@ -11,9 +11,9 @@ range), and returns the encoder's mean mu (float32, ``env.latent_dim``).
 The checkpoint (``vae.checkpoint``; relative paths resolve against the repository root) is
 read once per process with ``torch.load(weights_only=True)``, and the encoder is prepared
 for single-image CPU inference by :func:`for_inference` (BatchNorm folded into the convs,
-channels-last layout: the same mu to float rounding, about 1.3x faster on one thread). A missing or unreadable file,
-a latent size other than ``env.latent_dim`` or a camera other than the one its images were
-taken with is a :class:`~gaitlab.config.ConfigError` naming ``vae.checkpoint`` at start.
+channels-last layout: the same mu to float rounding, about 1.3x faster on one thread).
+A missing or unreadable file, a latent size other than ``env.latent_dim`` or a camera
+other than the one its images were taken with is a :class:`~gaitlab.config.ConfigError` naming ``vae.checkpoint`` at start.
 """
 
 from __future__ import annotations

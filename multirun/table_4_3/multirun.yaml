@@ -115,14 +115,14 @@ hydra:
     - hydra.mode=MULTIRUN
     task:
     - experiment=table_4_3
-    - method=cpg
+    - method=cpg_mod
     - seed=0
-    - train.total_timesteps=3000000
-    - train.n_envs=8
+    - train.total_timesteps=3014656
+    - train.progress_bar=false
   job:
     name: gaitlab
     chdir: false
-    override_dirname: experiment=table_4_3,method=cpg,seed=0,train.n_envs=8,train.total_timesteps=3000000
+    override_dirname: experiment=table_4_3,method=cpg_mod,seed=0,train.progress_bar=false,train.total_timesteps=3014656
     id: ???
     num: ???
     config_name: config
@@ -153,7 +153,7 @@ hydra:
       collect: default
       vae: default
       ppo: plain
-      method: cpg
+      method: cpg_mod
       env: plain
       hydra/env: default
       hydra/callbacks: null
@@ -211,7 +211,7 @@ env:
     forward_offset_m: 0.2
     up_offset_m: 0.0
 method:
-  name: cpg
+  name: cpg_mod
   residual_rad: 0.1
   hip_range_rad:
   - -1.0
@@ -269,16 +269,19 @@ ppo:
   ent_coef: 0.0
   vf_coef: 0.5
   max_grad_norm: 0.5
+  log_std_init: 0.0
 train:
-  total_timesteps: 3000000
-  n_envs: 8
+  total_timesteps: 3014656
+  n_envs: 32
   vec_env: subproc
   n_workers: 2
   checkpoint_every: 200000
   normalize_obs: true
   normalize_reward: true
-  progress_bar: true
+  progress_bar: false
   torch_threads: 1
+  update_threads: 2
+  worker_spin_ms: 5.0
 eval:
   episodes: 50
   deterministic: true
@@ -294,6 +297,7 @@ bench:
   - 1/dummy/1
   - 8/dummy/1
   - 16/subproc/2
+  - 32/subproc/2
 experiment_name: table_4_3
 run_dir: outputs/${env.name}-${method.name}/seed=${seed}
 overwrite: false
