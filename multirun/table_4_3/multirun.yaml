@@ -115,14 +115,14 @@ hydra:
     - hydra.mode=MULTIRUN
     task:
     - experiment=table_4_3
-    - method=cpg_mod
+    - method=direct
     - seed=0
     - train.total_timesteps=3014656
     - train.progress_bar=false
   job:
     name: gaitlab
     chdir: false
-    override_dirname: experiment=table_4_3,method=cpg_mod,seed=0,train.progress_bar=false,train.total_timesteps=3014656
+    override_dirname: experiment=table_4_3,method=direct,seed=0,train.progress_bar=false,train.total_timesteps=3014656
     id: ???
     num: ???
     config_name: config
@@ -153,7 +153,7 @@ hydra:
       collect: default
       vae: default
       ppo: plain
-      method: cpg_mod
+      method: direct
       env: plain
       hydra/env: default
       hydra/callbacks: null
@@ -211,7 +211,7 @@ env:
     forward_offset_m: 0.2
     up_offset_m: 0.0
 method:
-  name: cpg_mod
+  name: direct
   residual_rad: 0.1
   hip_range_rad:
   - -1.0

@@ -1,0 +1,5 @@
+- method=direct
+- seed=0
+- experiment=table_4_3
+- train.total_timesteps=3014656
+- train.progress_bar=False
