@@ -21,6 +21,7 @@ import pandas as pd
 from scipy import stats
 
 from gaitlab import runs
+from gaitlab.config import EXECUTION_ONLY_KEYS
 
 REPO = Path(__file__).resolve().parent.parent
 DEFAULT_ROOTS = (REPO / "multirun",)
@@ -84,8 +85,7 @@ THESIS_3_2 = (
 # Sections a task never reads are ignored too (``rollout``, ``bench``, ``collect`` for
 # training; everything outside ``vae`` for a VAE run). Everything else must agree.
 IGNORED_KEYS = (
-    "seed", "run_dir", "experiment_name", "overwrite",
-    "train.progress_bar", "train.checkpoint_every", "train.worker_spin_ms", "train.update_threads",
+    "seed", "run_dir", "experiment_name", "overwrite", *EXECUTION_ONLY_KEYS,
     "vae.out_dir", "vae.export_dir", "vae.progress_bar", "collect.progress_bar",
 )
 IGNORED_SECTIONS = {"train": ("rollout", "bench", "collect"), "vae": ()}

@@ -39,6 +39,11 @@ def raw_physics_rate(cfg: Config, steps: int) -> float:
         world.disconnect(client)
 
 
+def median_raw_physics_rate(cfg: Config) -> float:
+    """Median of ``bench.repeats`` raw rates over ``bench.steps`` steps each."""
+    return float(np.median([raw_physics_rate(cfg, cfg.bench.steps) for _ in range(cfg.bench.repeats)]))
+
+
 class _TimedPhysics:
     """Replaces ``world.step`` to accumulate the time spent inside stepSimulation."""
 
@@ -99,7 +104,7 @@ def env_rates(cfg: Config, steps: int, seed: int) -> dict[str, float]:
 def run_bench(cfg: Config) -> list[dict[str, object]]:
     """Measure and print the table; returns its rows (medians over ``bench.repeats``)."""
     rows: list[dict[str, object]] = []
-    raw = float(np.median([raw_physics_rate(cfg, cfg.bench.steps) for _ in range(cfg.bench.repeats)]))
+    raw = median_raw_physics_rate(cfg)
     for env_name in ENV_NAMES:
         for method in METHOD_NAMES:
             run_cfg = load_config([f"env={env_name}", f"method={method}", "env.vision=false"])
@@ -130,7 +135,7 @@ def run_bench(cfg: Config) -> list[dict[str, object]]:
 
         training = training_rows(cfg)
         # the machine is shared: the ratios use raw physics measured before and after the rows
-        raw_after = float(np.median([raw_physics_rate(cfg, cfg.bench.steps) for _ in range(cfg.bench.repeats)]))
+        raw_after = median_raw_physics_rate(cfg)
         console.print(f"raw stepSimulation before / after the training rows: {raw:.0f} / {raw_after:.0f} steps/s")
         raw = (raw + raw_after) / 2
         train_table = Table(title=f"end-to-end PPO training, cpg_mod ({cfg.bench.train_timesteps} steps from scratch)")

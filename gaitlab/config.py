@@ -22,6 +22,9 @@ TASKS = ("train", "evaluate", "rollout", "bench", "collect", "vae", "video")
 PENALTIES = ("time", "distance")
 ACTIVATIONS = ("tanh", "relu", "elu", "leaky_relu")
 VEC_ENVS = ("dummy", "subproc")
+# Keys that change how a training run is executed (speed, logging), never its numbers:
+# a run may resume under other values, and analysis pools runs that differ in them.
+EXECUTION_ONLY_KEYS = ("train.progress_bar", "train.checkpoint_every", "train.worker_spin_ms", "train.update_threads")
 
 
 class ConfigError(ValueError):

@@ -21,7 +21,7 @@ from stable_baselines3.common.logger import Logger, TensorBoardOutputFormat
 from stable_baselines3.common.utils import set_random_seed
 from stable_baselines3.common.vec_env import VecEnv, VecMonitor, VecNormalize
 
-from gaitlab.config import Config, ConfigError, to_yaml
+from gaitlab.config import EXECUTION_ONLY_KEYS, Config, ConfigError, to_yaml
 from gaitlab.envs.locomotion import LocomotionEnv
 from gaitlab.learn.callbacks import AppendingCSVWriter, EpisodeLog, RolloutCheckpoint, StopOnSignal, UpdateThreads
 from gaitlab.learn.vec_env import make_vec_env
@@ -32,8 +32,7 @@ ACTIVATION_FNS = {"tanh": torch.nn.Tanh, "relu": torch.nn.ReLU, "elu": torch.nn.
 # A budget may grow on resume (extending an unfinished run); everything that shapes learning must match.
 RESUMABLE_DIFFERENCES = (
     "task", "overwrite", "run_dir", "eval", "rollout", "bench",
-    "train.progress_bar", "train.checkpoint_every", "train.total_timesteps", "ppo.total_timesteps",
-    "train.worker_spin_ms", "train.update_threads",
+    "train.total_timesteps", "ppo.total_timesteps", *EXECUTION_ONLY_KEYS,
 )
 RUN_FILES = ("config.yaml", "meta.json", "train", "tb", "checkpoints", "model.zip", "vecnormalize.pkl", "eval", "done")
 INFO_KEYWORDS = ("x_m", "reached_goal", "fell")
