@@ -41,10 +41,12 @@ def run_train(cfg: Config) -> dict[str, float]:
         return {}
     cfg = dataclasses.replace(cfg, run_dir=str(root))
     train(cfg, root)
-    summary = evaluate(cfg, root)
-    update_meta(root, status="finished", evaluation=summary)
+    summaries = evaluate(cfg, root)
+    summary = next(iter(summaries.values()))
+    update_meta(root, status="finished", evaluation=summary, evaluations=summaries)
     mark_done(root)
-    print(f"{cfg.env.name}-{cfg.method.name} seed={cfg.seed}: {format_summary(summary)}")
+    for one in summaries.values():
+        print(f"{cfg.env.name}-{cfg.method.name} seed={cfg.seed}: {format_summary(one)}")
     print(f"run directory: {root}")
     return summary
 
@@ -60,9 +62,11 @@ def run_evaluate(cfg: Config) -> dict[str, float]:
         raise ConfigError(
             f"run_dir: {root} already has eval/trials.csv; add overwrite=true to replace its evaluation"
         )
-    summary = evaluate(run_cfg, root)
-    update_meta(root, evaluation=summary)
-    print(f"{run_cfg.env.name}-{run_cfg.method.name} seed={run_cfg.seed}: {format_summary(summary)}")
+    summaries = evaluate(run_cfg, root)
+    summary = next(iter(summaries.values()))
+    update_meta(root, evaluation=summary, evaluations=summaries)
+    for one in summaries.values():
+        print(f"{run_cfg.env.name}-{run_cfg.method.name} seed={run_cfg.seed}: {format_summary(one)}")
     return summary
 
 

@@ -22,9 +22,15 @@ TASKS = ("train", "evaluate", "rollout", "bench", "collect", "vae", "video")
 PENALTIES = ("time", "distance")
 ACTIVATIONS = ("tanh", "relu", "elu", "leaky_relu")
 VEC_ENVS = ("dummy", "subproc")
+ACTION_MAPPINGS = ("clip", "affine")
+RESIDUAL_MAPPINGS = ("code", "centred")
+EVAL_POLICIES = ("deterministic", "stochastic", "expected")
+EVAL_MODELS = ("best", "final")
 # Keys that change how a training run is executed (speed, logging), never its numbers:
 # a run may resume under other values, and analysis pools runs that differ in them.
-EXECUTION_ONLY_KEYS = ("train.progress_bar", "train.checkpoint_every", "train.worker_spin_ms", "train.update_threads")
+EXECUTION_ONLY_KEYS = (
+    "train.progress_bar", "train.checkpoint_every", "train.worker_spin_ms", "train.update_threads", "train.save_best",
+)
 
 
 class ConfigError(ValueError):
@@ -133,6 +139,9 @@ class EnvConfig:
     corridor_half_width_m: Optional[float] = None
     max_base_speed_mps: float = 20.0
     random_cpg_init: bool = True
+    # Clip raw observations to Table 3.4 (gaitlab's first version). The thesis code does not:
+    # VecNormalize's +-10 sigma clip is all that bounds them (DESIGN §4.12).
+    clip_observations: bool = False
     vision: bool = False
     latent_dim: int = 16
     latent_every_steps: int = 50
@@ -159,6 +168,11 @@ class MethodConfig:
 
     name: str = "cpg"
     residual_rad: float = 0.1
+    # DESIGN §4.9: clip = the thesis code's (action = parameter, Box with Table 3.5 bounds);
+    # affine = [-1, 1] rescaled onto the ranges (gaitlab's first version).
+    action_mapping: str = "clip"
+    # cpg_mod residuals: code = a in [0, 1] -> r(2a - 1); centred = a in [-1, 1] -> r a.
+    residual_mapping: str = "code"
     hip_range_rad: list[float] = field(default_factory=lambda: [-1.0, 1.0])
     knee_range_rad: list[float] = field(default_factory=lambda: [-1.7, 0.3])
 
@@ -169,8 +183,22 @@ class MethodConfig:
             f"unknown method {self.name!r}; choose one of {METHOD_NAMES} (method=direct|cpg|cpg_mod)",
         )
         _require(self.residual_rad >= 0, "method.residual_rad", "must be >= 0 (thesis: 0.1)")
+        _require(
+            self.action_mapping in ACTION_MAPPINGS,
+            "method.action_mapping",
+            f"unknown mapping {self.action_mapping!r}; choose one of {ACTION_MAPPINGS} (DESIGN §4.9)",
+        )
+        _require(
+            self.residual_mapping in RESIDUAL_MAPPINGS,
+            "method.residual_mapping",
+            f"unknown mapping {self.residual_mapping!r}; choose one of {RESIDUAL_MAPPINGS}",
+        )
         _check_range("method.hip_range_rad", self.hip_range_rad)
         _check_range("method.knee_range_rad", self.knee_range_rad)
+
+
+# The thesis code's start gait (DESIGN §4.9): f, A_h, A_st, A_sw, d uniform; o_h = 0, o_k = 0.7.
+CODE_INIT_RANGES = ((1.5, 5.0), (0.1, 0.5), (0.01, 0.2), (0.3, 0.7), (0.3, 0.7), (0.0, 0.0), (0.7, 0.7))
 
 
 @dataclass
@@ -197,9 +225,14 @@ class CPGConfig:
 
     gamma: float = 10.0
     freq_range: list[float] = field(default_factory=lambda: [1.5, 4.0])
+    # FL, BR, FR, BL. Default: the thesis code's order (each leg lags the previous by 90 deg,
+    # DESIGN §4.7); [0, pi/2, pi, 3pi/2] is gaitlab's first (leading) order.
     phase_offsets_rad: list[float] = field(
-        default_factory=lambda: [0.0, math.pi / 2, math.pi, 3 * math.pi / 2]
+        default_factory=lambda: [0.0, 3 * math.pi / 2, math.pi, math.pi / 2]
     )
+    # Start gait at reset: [low, high] per parameter (f, A_h, A_st, A_sw, d, o_h, o_k), drawn
+    # uniformly; the default is the thesis code's. null draws uniformly over Table 3.5.
+    init_ranges: Optional[list[list[float]]] = field(default_factory=lambda: [list(r) for r in CODE_INIT_RANGES])
     knee_phase_shift_rad: float = 0.0
     hip_direction: float = -1.0
     knee_direction: float = -1.0
@@ -209,6 +242,12 @@ class CPGConfig:
         _require(self.gamma > 0, "cpg.gamma", f"must be positive (thesis: 10.0), got {self.gamma}")
         _check_range("cpg.freq_range", self.freq_range, low=0.0)
         _require(len(self.phase_offsets_rad) == 4, "cpg.phase_offsets_rad", "expected 4 offsets (FL, BR, FR, BL)")
+        if self.init_ranges is not None:
+            _require(len(self.init_ranges) == 7, "cpg.init_ranges", "expected 7 [low, high] pairs (f, A_h, A_st, A_sw, d, o_h, o_k)")
+            for name, pair in zip(("f", "A_h", "A_st", "A_sw", "d", "o_h", "o_k"), self.init_ranges):
+                _require(len(pair) == 2 and pair[0] <= pair[1], "cpg.init_ranges", f"{name}: need [low, high] with low <= high, got {list(pair)}")
+            _require(self.init_ranges[0][0] >= 0, "cpg.init_ranges", "f: frequencies must be >= 0 Hz")
+            _require(0 < self.init_ranges[4][0] and self.init_ranges[4][1] < 1, "cpg.init_ranges", "d: duty factors must lie in (0, 1)")
         _require(self.hip_direction in (-1.0, 1.0), "cpg.hip_direction", "must be -1 or 1")
         _require(self.knee_direction in (-1.0, 1.0), "cpg.knee_direction", "must be -1 or 1")
 
@@ -291,7 +330,7 @@ class TrainConfig:
     """How a run is executed: budget, vectorisation, checkpoints."""
 
     total_timesteps: Optional[int] = None
-    n_envs: int = 32
+    n_envs: int = 8
     vec_env: str = "subproc"
     n_workers: int = 2
     checkpoint_every: int = 200_000
@@ -301,6 +340,9 @@ class TrainConfig:
     torch_threads: int = 1
     update_threads: int = 2
     worker_spin_ms: float = 5.0
+    # Keep best_model.zip + best_vecnormalize.pkl whenever SB3's mean reward of the last 100
+    # training episodes, checked once per rollout, beats the best so far (the thesis code's).
+    save_best: bool = True
 
     def __post_init__(self) -> None:
         if self.total_timesteps is not None:
@@ -324,12 +366,22 @@ class EvalConfig:
 
     episodes: int = 50
     deterministic: bool = True
+    # More evaluations after the main one (eval/), each in eval_<policy>/: deterministic,
+    # stochastic, or expected (the mean of the clipped Gaussian action, E[clip(mu + sigma eps)]).
+    extra_policies: list[str] = field(default_factory=lambda: ["stochastic"])
+    # Which policy to evaluate: best (the thesis code's best training reward) or final.
+    model: str = "best"
     seed_base: int = 1_000_000
     time_limit_s: Optional[float] = None
+    n_workers: int = 2
 
     def __post_init__(self) -> None:
         _require(self.episodes > 0, "eval.episodes", f"must be positive, got {self.episodes}")
         _require(self.seed_base >= 0, "eval.seed_base", "must be >= 0")
+        for policy in self.extra_policies:
+            _require(policy in EVAL_POLICIES, "eval.extra_policies", f"unknown policy {policy!r}; choose from {EVAL_POLICIES}")
+        _require(self.model in EVAL_MODELS, "eval.model", f"unknown model {self.model!r}; choose best or final")
+        _require(self.n_workers > 0, "eval.n_workers", "must be positive (trials run in that many processes)")
         if self.time_limit_s is not None:
             _require(self.time_limit_s > 0, "eval.time_limit_s", "must be positive or null (env.eval_time_limit_s)")
 
@@ -446,6 +498,7 @@ class Config:
     rollout: RolloutConfig = field(default_factory=RolloutConfig)
     bench: BenchConfig = field(default_factory=BenchConfig)
     experiment_name: str = "default"
+    variant: str = "default"  # an ablation row's name (conf/ablation/); bookkeeping only
     run_dir: Optional[str] = None
     overwrite: bool = False
     # vision (issue 4)

@@ -76,12 +76,30 @@ class RunPaths:
         return self.root / "vecnormalize.pkl"
 
     @property
+    def best_model(self) -> Path:
+        return self.root / "best_model.zip"
+
+    @property
+    def best_vecnormalize(self) -> Path:
+        return self.root / "best_vecnormalize.pkl"
+
+    def policy_files(self, which: str) -> tuple[Path, Path]:
+        """(model zip, VecNormalize pickle) of the ``best`` or ``final`` policy."""
+        if which == "best":
+            return self.best_model, self.best_vecnormalize
+        return self.model, self.vecnormalize
+
+    def eval_dir(self, policy: Optional[str] = None) -> Path:
+        """``eval/`` (the main evaluation) or ``eval_<policy>/`` (an extra one)."""
+        return self.root / ("eval" if policy is None else f"eval_{policy}")
+
+    @property
     def trials(self) -> Path:
-        return self.root / "eval" / "trials.csv"
+        return self.eval_dir() / "trials.csv"
 
     @property
     def trace(self) -> Path:
-        return self.root / "eval" / "trace.csv"
+        return self.eval_dir() / "trace.csv"
 
     @property
     def done(self) -> Path:

@@ -1,7 +1,18 @@
 """Action models of Table 4.1: ``direct``, ``cpg`` and ``cpg_mod``.
 
-The policy acts in [-1, 1]^n; each model rescales to Table 3.5's ranges (DESIGN §4.9) and
-returns the 8 motor targets in URDF space (hips then knees, legs FL, BR, FR, BL).
+Each model declares its action Box (``low``/``high``) and maps an action to the 8 motor
+targets in URDF space (hips then knees, legs FL, BR, FR, BL). Two mappings
+(``method.action_mapping``, DESIGN §4.9):
+
+- ``clip`` (the thesis code's): the action *is* the parameter in its own units, inside a Box
+  with Table 3.5's bounds that SB3 clips sampled actions to; the frequency entry is a
+  fraction of ``cpg.freq_range``. An untrained policy (mean 0) commands the low corner.
+- ``affine``: the action lives in [-1, 1] and is rescaled onto the ranges, so an untrained
+  policy commands mid-range parameters.
+
+The ``cpg_mod`` residuals have their own switch (``method.residual_mapping``): ``code`` (a
+in [0, 1] -> -r + 2 r a, the thesis code's, so a zero action adds -r) or ``centred``
+(a in [-1, 1] -> r a).
 """
 
 from __future__ import annotations
@@ -13,6 +24,8 @@ import numpy as np
 from gaitlab import cpg
 from gaitlab.config import CPGConfig, MethodConfig
 from gaitlab.sim.robot import STAND_POSE_RAD
+
+UNIT_LOW, UNIT_HIGH = -1.0, 1.0
 
 
 def clip_unit(action: np.ndarray) -> np.ndarray:
@@ -30,11 +43,27 @@ def normalize(value: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarra
     return 2.0 * (np.asarray(value, dtype=np.float64) - low) / (high - low) - 1.0
 
 
+def clip_box(action: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
+    """``action`` clipped to [low, high] (SB3 already clips; this guards direct callers)."""
+    return np.minimum(np.maximum(action, low), high)
+
+
+def cpg_action_box(cpg_cfg: CPGConfig, mapping: str) -> tuple[np.ndarray, np.ndarray]:
+    """(low, high) of the 7 CPG-parameter actions under ``mapping`` (clip | affine)."""
+    if mapping == "affine":
+        return np.full(7, UNIT_LOW), np.full(7, UNIT_HIGH)
+    low, high = cpg.param_bounds(tuple(cpg_cfg.freq_range))
+    low[0], high[0] = 0.0, 1.0  # the frequency entry is a fraction of freq_range
+    return low, high
+
+
 class ActionModel:
-    """Base class: ``action_dim`` inputs in [-1, 1] -> 8 motor targets (rad, URDF space)."""
+    """Base class: an action in the Box [low, high] -> 8 motor targets (rad, URDF space)."""
 
     action_dim: int = 0
     cpg: Optional[cpg.CPG] = None
+    low: np.ndarray
+    high: np.ndarray
 
     def reset(self, cpg_params: Optional[np.ndarray]) -> np.ndarray:
         """Start an episode; returns the motor targets to place the joints at."""
@@ -51,15 +80,22 @@ class DirectActions(ActionModel):
     action_dim = 8
 
     def __init__(self, method: MethodConfig) -> None:
-        self.low = np.array([method.hip_range_rad[0]] * 4 + [method.knee_range_rad[0]] * 4)
-        self.high = np.array([method.hip_range_rad[1]] * 4 + [method.knee_range_rad[1]] * 4)
-        self.initial_targets = np.clip(STAND_POSE_RAD, self.low, self.high)
+        self.motor_low = np.array([method.hip_range_rad[0]] * 4 + [method.knee_range_rad[0]] * 4)
+        self.motor_high = np.array([method.hip_range_rad[1]] * 4 + [method.knee_range_rad[1]] * 4)
+        self.mapping = method.action_mapping
+        if self.mapping == "clip":
+            self.low, self.high = self.motor_low, self.motor_high
+        else:
+            self.low, self.high = np.full(8, UNIT_LOW), np.full(8, UNIT_HIGH)
+        self.initial_targets = np.clip(STAND_POSE_RAD, self.motor_low, self.motor_high)
 
     def reset(self, cpg_params: Optional[np.ndarray]) -> np.ndarray:
         return self.initial_targets.copy()
 
     def targets(self, action: np.ndarray) -> np.ndarray:
-        return rescale(action, self.low, self.high)
+        if self.mapping == "clip":
+            return clip_box(action, self.motor_low, self.motor_high)
+        return rescale(action, self.motor_low, self.motor_high)
 
 
 class CPGActions(ActionModel):
@@ -67,8 +103,13 @@ class CPGActions(ActionModel):
 
     action_dim = 7
 
-    def __init__(self, cpg_cfg: CPGConfig, dt_s: float) -> None:
-        self.low, self.high = cpg.param_bounds(tuple(cpg_cfg.freq_range))
+    def __init__(self, cpg_cfg: CPGConfig, method: MethodConfig, dt_s: float) -> None:
+        self.param_low, self.param_high = cpg.param_bounds(tuple(cpg_cfg.freq_range))
+        self.mapping = method.action_mapping
+        self.param_action_low, self.param_action_high = cpg_action_box(cpg_cfg, self.mapping)
+        self.low, self.high = self.param_action_low, self.param_action_high
+        self._freq_low = self.param_low[0]
+        self._freq_span = self.param_high[0] - self.param_low[0]
         self.cpg = cpg.CPG(
             dt_s,
             gamma=cpg_cfg.gamma,
@@ -84,15 +125,24 @@ class CPGActions(ActionModel):
         self._motor[4:] = knee
         return self._motor * self.direction
 
+    def target_params(self, action: np.ndarray) -> np.ndarray:
+        """The 7 CPG-parameter targets (f in Hz, angles in rad) an action commands."""
+        if self.mapping == "affine":
+            return rescale(action[:7], self.param_low, self.param_high)
+        params = clip_box(action[:7], self.param_action_low, self.param_action_high)
+        params[0] = self._freq_low + params[0] * self._freq_span
+        return params
+
     def reset(self, cpg_params: Optional[np.ndarray]) -> np.ndarray:
+        """Start from ``cpg_params`` as given: the start gait may lie outside Table 3.5
+        (the thesis code draws d from [0.3, 0.7] and f up to 5 Hz)."""
         if cpg_params is None:
             raise ValueError("a CPG action model needs initial CPG parameters at reset")
-        self.cpg.reset(np.clip(cpg_params, self.low, self.high), phase_rad=0.0)
+        self.cpg.reset(cpg_params, phase_rad=0.0)
         return self._to_motor(*self.cpg.current_pattern())
 
     def targets(self, action: np.ndarray) -> np.ndarray:
-        target_params = rescale(action[:7], self.low, self.high)
-        return self._to_motor(*self.cpg.step(target_params))
+        return self._to_motor(*self.cpg.step(self.target_params(action)))
 
 
 class ModulatedCPGActions(CPGActions):
@@ -101,12 +151,23 @@ class ModulatedCPGActions(CPGActions):
     action_dim = 15
 
     def __init__(self, cpg_cfg: CPGConfig, method: MethodConfig, dt_s: float) -> None:
-        super().__init__(cpg_cfg, dt_s)
+        super().__init__(cpg_cfg, method, dt_s)
         self.residual_rad = method.residual_rad
+        self.residual_mapping = method.residual_mapping
+        res_low = 0.0 if self.residual_mapping == "code" else UNIT_LOW
+        self.low = np.concatenate([self.low, np.full(8, res_low)])
+        self.high = np.concatenate([self.high, np.full(8, UNIT_HIGH)])
+
+    def residuals(self, action: np.ndarray) -> np.ndarray:
+        """The 8 motor residuals (rad) an action commands."""
+        if self.residual_mapping == "code":
+            a = np.minimum(np.maximum(action[7:15], 0.0), 1.0)
+            return self.residual_rad * (2.0 * a - 1.0)
+        return self.residual_rad * clip_unit(action[7:15])
 
     def targets(self, action: np.ndarray) -> np.ndarray:
         motor = super().targets(action)
-        return motor + self.residual_rad * clip_unit(action[7:15])
+        return motor + self.residuals(action)
 
 
 def make_action_model(method: MethodConfig, cpg_cfg: CPGConfig, dt_s: float) -> ActionModel:
@@ -114,7 +175,7 @@ def make_action_model(method: MethodConfig, cpg_cfg: CPGConfig, dt_s: float) -> 
     if method.name == "direct":
         return DirectActions(method)
     if method.name == "cpg":
-        return CPGActions(cpg_cfg, dt_s)
+        return CPGActions(cpg_cfg, method, dt_s)
     if method.name == "cpg_mod":
         return ModulatedCPGActions(cpg_cfg, method, dt_s)
     raise ValueError(f"method.name: unknown method {method.name!r}; choose direct, cpg or cpg_mod")

@@ -33,6 +33,14 @@ CPG_OBS_HIGH = np.array([10.0, 1.0, 0.5, 1.0, 0.95, 0.4, 0.7, 2 * math.pi])
 LATENT_BOUND = 10.0
 
 
+def cpg_init_bounds(cfg: Config) -> tuple[np.ndarray, np.ndarray]:
+    """(low, high) of the start-of-episode CPG parameters: ``cpg.init_ranges``, else Table 3.5."""
+    if cfg.cpg.init_ranges is None:
+        return cpg.param_bounds(tuple(cfg.cpg.freq_range))
+    ranges = np.array(cfg.cpg.init_ranges, dtype=np.float64)
+    return ranges[:, 0].copy(), ranges[:, 1].copy()
+
+
 class LocomotionEnv(gym.Env):
     """Laikago locomotion toward x = goal on ``plain`` or ``slope`` with a Table 4.1 method."""
 
@@ -59,15 +67,24 @@ class LocomotionEnv(gym.Env):
         self.uses_cpg = self.actions.cpg is not None
         self.latent_source = latent_source if env_cfg.vision else None
 
-        low = [ROBOT_OBS_LOW] + ([CPG_OBS_LOW] if self.uses_cpg else [])
-        high = [ROBOT_OBS_HIGH] + ([CPG_OBS_HIGH] if self.uses_cpg else [])
+        self.clip_observations = env_cfg.clip_observations
+        self._init_low, self._init_high = cpg_init_bounds(cfg)
+        cpg_low, cpg_high = CPG_OBS_LOW.copy(), CPG_OBS_HIGH.copy()
+        if not self.clip_observations:  # the declared Box must hold every start gait
+            cpg_low[:7] = np.minimum(cpg_low[:7], self._init_low)
+            cpg_high[:7] = np.maximum(cpg_high[:7], self._init_high)
+        low = [ROBOT_OBS_LOW] + ([cpg_low] if self.uses_cpg else [])
+        high = [ROBOT_OBS_HIGH] + ([cpg_high] if self.uses_cpg else [])
         if self.latent_source is not None:
-            low.append(np.full(env_cfg.latent_dim, -LATENT_BOUND))
-            high.append(np.full(env_cfg.latent_dim, LATENT_BOUND))
+            bound = LATENT_BOUND if self.clip_observations else np.inf
+            low.append(np.full(env_cfg.latent_dim, -bound))
+            high.append(np.full(env_cfg.latent_dim, bound))
         self._obs_low = np.concatenate(low).astype(np.float32)
         self._obs_high = np.concatenate(high).astype(np.float32)
         self.observation_space = spaces.Box(self._obs_low, self._obs_high, dtype=np.float32)
-        self.action_space = spaces.Box(-1.0, 1.0, (self.actions.action_dim,), dtype=np.float32)
+        self.action_space = spaces.Box(
+            self.actions.low.astype(np.float32), self.actions.high.astype(np.float32), dtype=np.float32
+        )
         self._obs = np.zeros(self._obs_low.shape, dtype=np.float32)
         self._latent = np.zeros(env_cfg.latent_dim, dtype=np.float32)
 
@@ -97,7 +114,7 @@ class LocomotionEnv(gym.Env):
             if "cpg_params" in options:
                 params = cpg.as_param_array(options["cpg_params"])
             elif env_cfg.random_cpg_init:
-                params = cpg.random_params(self.np_random, tuple(self.cfg.cpg.freq_range))
+                params = self.np_random.uniform(self._init_low, self._init_high)
             else:
                 params = cpg.as_param_array(self.cfg.cpg.rollout_params)
         self._motor_targets[:] = self.actions.reset(params)
@@ -184,7 +201,8 @@ class LocomotionEnv(gym.Env):
             end = 20
         if self.latent_source is not None:
             obs[end:] = self._latent
-        np.minimum(np.maximum(obs, self._obs_low, out=obs), self._obs_high, out=obs)  # Table 3.4 ranges
+        if self.clip_observations:
+            np.minimum(np.maximum(obs, self._obs_low, out=obs), self._obs_high, out=obs)  # Table 3.4 ranges
         return obs.copy()
 
     def _info(self, state: RobotState, *, fell: bool, reached_goal: bool, sim_error: bool) -> dict[str, Any]:

@@ -7,6 +7,7 @@ counter agree), so a resumed run reaches exactly the total an uninterrupted run 
 from __future__ import annotations
 
 import csv
+import math
 import signal
 import time
 from pathlib import Path
@@ -17,7 +18,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.logger import KVWriter
 from stable_baselines3.common.vec_env import VecNormalize
 
-from gaitlab.runs import MONITOR_COLUMNS, RunPaths
+from gaitlab.runs import MONITOR_COLUMNS, RunPaths, update_meta
 
 
 class AppendingCSVWriter(KVWriter):
@@ -146,6 +147,40 @@ class RolloutCheckpoint(BaseCallback):
         for old in steps[: -self.keep]:
             for path in self.paths.checkpoint(old):
                 path.unlink(missing_ok=True)
+
+
+class BestModel(BaseCallback):
+    """Keeps the policy (and its VecNormalize) with the best mean training reward.
+
+    As the thesis code did: once per rollout (before the update) the mean episode reward of
+    SB3's last 100 training episodes is compared with the best so far; a better one saves
+    ``best_model.zip`` and ``best_vecnormalize.pkl`` and records itself in meta.json.
+    """
+
+    def __init__(self, paths: RunPaths, best_reward: Optional[float] = None) -> None:
+        super().__init__()
+        self.paths = paths
+        self.best_reward = -math.inf if best_reward is None else float(best_reward)
+
+    def _on_step(self) -> bool:
+        return True
+
+    def _on_rollout_end(self) -> None:
+        buffer = self.model.ep_info_buffer
+        if not buffer:
+            return
+        mean_reward = float(sum(episode["r"] for episode in buffer) / len(buffer))
+        if mean_reward <= self.best_reward:
+            return
+        self.best_reward = mean_reward
+        vecnorm = self.model.get_vec_normalize_env()
+        assert isinstance(vecnorm, VecNormalize)
+        vecnorm.save(str(self.paths.best_vecnormalize.with_suffix(".tmp")))
+        self.model.save(str(self.paths.best_model.with_suffix(".tmp.zip")))
+        self.paths.best_vecnormalize.with_suffix(".tmp").replace(self.paths.best_vecnormalize)
+        self.paths.best_model.with_suffix(".tmp.zip").replace(self.paths.best_model)
+        update_meta(self.paths.root, best_model={"timesteps": int(self.num_timesteps), "ep_rew_mean": round(mean_reward, 3),
+                                                 "episodes": len(buffer)})
 
 
 class StopOnSignal:

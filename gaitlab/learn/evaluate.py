@@ -1,23 +1,27 @@
 """``task=evaluate``: the thesis's 50-trial evaluation of a trained policy (DESIGN §3, §4.14).
 
 Trials use fixed seeds ``eval.seed_base + trial`` (disjoint from training seeds, common to
-every run so methods meet the same paths) and the evaluation time limit (40 s). Writes
-``eval/trials.csv`` and ``eval/trace.csv`` (one trial that reached the goal if any did,
-else the longest) and returns the thesis-style summary.
+every run so methods meet the same paths) and the evaluation time limit (40 s); they run in
+``eval.n_workers`` processes. The main evaluation (``eval.deterministic``) writes
+``eval/trials.csv`` and ``eval/trace.csv`` (one trial that reached the goal if any did, else
+the longest); each of ``eval.extra_policies`` writes the same files to ``eval_<policy>/``.
+``eval.model`` picks the best (by training reward, as the thesis code did) or the final policy.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
+import multiprocessing
 import pickle
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable, Optional
 
 import numpy as np
 import pandas as pd
 import torch
 from omegaconf import OmegaConf
+from scipy.special import ndtr
 from stable_baselines3 import PPO
 from stable_baselines3.common.vec_env import VecNormalize
 from tqdm import tqdm
@@ -25,7 +29,7 @@ from tqdm import tqdm
 from gaitlab import cpg
 from gaitlab.config import Config, ConfigError, to_config
 from gaitlab.envs.locomotion import LocomotionEnv
-from gaitlab.runs import TRIAL_COLUMNS, RunPaths, summarize_trials
+from gaitlab.runs import TRIAL_COLUMNS, RunPaths, read_meta, summarize_trials
 from gaitlab.sim.robot import MOTOR_NAMES
 
 GRAVITY_MPS2 = 9.81
@@ -36,6 +40,7 @@ TRACE_COLUMNS = (
     + [f"target_{name}" for name in MOTOR_NAMES]
     + [f"angle_{name}" for name in MOTOR_NAMES]
 )
+ActionFn = Callable[[np.ndarray], np.ndarray]
 
 
 def load_run_config(root: Path) -> Config:
@@ -46,49 +51,86 @@ def load_run_config(root: Path) -> Config:
     return to_config(OmegaConf.merge(OmegaConf.structured(Config), OmegaConf.load(path)))
 
 
-def load_policy(root: Path) -> tuple[PPO, VecNormalize]:
-    """The final policy and its observation normaliser of a trained run."""
+def resolve_model_choice(root: Path, which: str) -> str:
+    """``which`` (best | final), or ``final`` when a run kept no best model (trained with
+    ``train.save_best=false`` or before gaitlab kept one)."""
     paths = RunPaths(root)
-    for path in (paths.model, paths.vecnormalize):
+    if which == "best" and not (paths.best_model.exists() and paths.best_vecnormalize.exists()):
+        return "final"
+    return which
+
+
+def load_policy(root: Path, which: str = "final") -> tuple[PPO, VecNormalize]:
+    """The ``best`` or ``final`` policy of a trained run and its observation normaliser."""
+    paths = RunPaths(root)
+    model_path, vecnorm_path = paths.policy_files(which)
+    for path in (model_path, vecnorm_path):
         if not path.exists():
             raise ConfigError(
                 f"run_dir: {root} has no {path.name}; it has not finished training "
                 f"(rerun its training command to resume it)"
             )
     try:
-        model = PPO.load(str(paths.model), device="cpu")
-        with paths.vecnormalize.open("rb") as handle:  # only from run dirs the user names (DESIGN §4.15)
+        model = PPO.load(str(model_path), device="cpu")
+        with vecnorm_path.open("rb") as handle:  # only from run dirs the user names (DESIGN §4.15)
             normalizer = pickle.load(handle)
     except Exception as error:
         raise ConfigError(f"run_dir: cannot load the policy in {root} ({type(error).__name__}: {error})") from error
     if not isinstance(normalizer, VecNormalize):
-        raise ConfigError(f"run_dir: {paths.vecnormalize} is not a VecNormalize pickle")
+        raise ConfigError(f"run_dir: {vecnorm_path} is not a VecNormalize pickle")
     normalizer.training = False
     normalizer.norm_reward = False
     return model, normalizer
 
 
-def run_trial(env: LocomotionEnv, model: PPO, normalizer: VecNormalize, seed: int, deterministic: bool):
-    """One evaluation episode; returns (trial row, trace rows)."""
+def expected_clipped(mean: np.ndarray, std: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
+    """E[clip(X, low, high)] for X ~ N(mean, std^2), per dimension (closed form)."""
+    a, b = (low - mean) / std, (high - mean) / std
+    pdf_a, pdf_b = np.exp(-0.5 * a * a) / math.sqrt(2 * math.pi), np.exp(-0.5 * b * b) / math.sqrt(2 * math.pi)
+    cdf_a, cdf_b = ndtr(a), ndtr(b)
+    return low * cdf_a + high * (1.0 - cdf_b) + mean * (cdf_b - cdf_a) + std * (pdf_a - pdf_b)
+
+
+def action_fn(model: PPO, policy: str) -> ActionFn:
+    """Normalised observation -> action under ``policy`` (deterministic | stochastic | expected)."""
+    if policy in ("deterministic", "stochastic"):
+        deterministic = policy == "deterministic"
+        return lambda obs: model.predict(obs, deterministic=deterministic)[0]
+    low, high = model.action_space.low.astype(np.float64), model.action_space.high.astype(np.float64)
+
+    def expected(obs: np.ndarray) -> np.ndarray:
+        with torch.no_grad():
+            obs_tensor, _ = model.policy.obs_to_tensor(obs)
+            dist = model.policy.get_distribution(obs_tensor).distribution
+            mean, std = dist.mean.numpy()[0].astype(np.float64), dist.stddev.numpy()[0].astype(np.float64)
+        return expected_clipped(mean, std, low, high)
+
+    return expected
+
+
+def run_trial(env: LocomotionEnv, act: ActionFn, normalizer: VecNormalize, seed: int):
+    """One evaluation episode; returns (trial row, trace as (numeric array, terrain list))."""
     torch.manual_seed(seed)
     obs, info = env.reset(seed=seed)
     mass_kg = env.robot.total_mass_kg
     dt = env.dt_s
     total_reward = energy_j = 0.0
-    trace: list[list[Any]] = []
+    numeric: list[list[float]] = []
+    terrain: list[str] = []
+    nan7 = [math.nan] * 7
     terminated = truncated = False
     goal_time = math.nan
     while not (terminated or truncated):
-        action, _ = model.predict(normalizer.normalize_obs(obs), deterministic=deterministic)
+        action = act(normalizer.normalize_obs(obs))
         obs, reward, terminated, truncated, info = env.step(action)
         total_reward += reward
         state = env.robot.state
         energy_j += float(np.abs(state.motor_torques_nm * state.motor_velocities_radps).sum()) * dt
-        params = info["cpg_params"] if info["cpg_params"] is not None else np.full(7, np.nan)
-        phase = info["cpg_phase_rad"] if info["cpg_phase_rad"] is not None else np.nan
-        trace.append(
-            [round(info["t_s"], 4), info["x_m"], info["terrain"], *params, phase, *info["motor_targets"], *info["motor_angles"]]
-        )
+        params = info["cpg_params"].tolist() if info["cpg_params"] is not None else nan7
+        phase = info["cpg_phase_rad"] if info["cpg_phase_rad"] is not None else math.nan
+        numeric.append([round(info["t_s"], 4), info["x_m"], *params, phase,
+                        *info["motor_targets"].tolist(), *info["motor_angles"].tolist()])
+        terrain.append(info["terrain"])
         if info["reached_goal"]:
             goal_time = info["t_s"]
     distance = info["x_m"]
@@ -104,50 +146,132 @@ def run_trial(env: LocomotionEnv, model: PPO, normalizer: VecNormalize, seed: in
         "return": round(total_reward, 3),
         "cost_of_transport": round(energy_j / (mass_kg * GRAVITY_MPS2 * distance), 4) if distance > 0.1 else math.nan,
     }
-    return row, trace
+    return row, (np.array(numeric, dtype=np.float64), terrain)
 
 
-def evaluate(cfg: Config, root: Path) -> dict[str, float]:
-    """Evaluate the run in ``root`` with ``cfg.eval``; writes eval/ files; returns the summary."""
-    paths = RunPaths(root)
-    model, normalizer = load_policy(root)
+def _trace_frame(trace: tuple[np.ndarray, list[str]]) -> pd.DataFrame:
+    numeric, terrain = trace
+    names = [c for c in TRACE_COLUMNS if c != "terrain"]
+    frame = pd.DataFrame(numeric.reshape(-1, len(names)), columns=names)
+    frame.insert(2, "terrain", terrain)
+    return frame[TRACE_COLUMNS]
+
+
+class TrialRunner:
+    """One evaluation env and policy; runs trials by index (in this or a worker process)."""
+
+    def __init__(self, cfg: Config, root: Path, model_choice: str, policy: str) -> None:
+        torch.set_num_threads(1)
+        from gaitlab.learn.train import latent_source_for
+
+        model, self.normalizer = load_policy(root, model_choice)
+        self.env = LocomotionEnv(cfg, latent_source=latent_source_for(cfg), evaluation=True)
+        if self.env.observation_space.shape != model.observation_space.shape:
+            self.env.close()
+            raise ConfigError(
+                f"run_dir: the policy expects observations of shape {model.observation_space.shape}, "
+                f"the env gives {self.env.observation_space.shape}; evaluate with the run's own config"
+            )
+        self.act = action_fn(model, policy)
+        self.seed_base = cfg.eval.seed_base
+
+    def __call__(self, trial: int):
+        row, trace = run_trial(self.env, self.act, self.normalizer, self.seed_base + trial)
+        row["trial"] = trial
+        return row, trace
+
+    def close(self) -> None:
+        self.env.close()
+
+
+_RUNNER: Optional[TrialRunner] = None
+
+
+def _worker_init(cfg: Config, root: Path, model_choice: str, policy: str) -> None:
+    global _RUNNER
+    _RUNNER = TrialRunner(cfg, root, model_choice, policy)
+
+
+def _worker_trial(trial: int):
+    assert _RUNNER is not None
+    return _RUNNER(trial)
+
+
+def run_trials(cfg: Config, root: Path, model_choice: str, policy: str) -> list[tuple[dict, Any]]:
+    """(row, trace) of every trial, in trial order; ``eval.n_workers`` processes share them."""
+    episodes, workers = cfg.eval.episodes, min(cfg.eval.n_workers, cfg.eval.episodes)
+    progress = tqdm(total=episodes, desc=f"evaluating ({policy})", unit="trial")
+    results = []
+    try:
+        if workers == 1:
+            runner = TrialRunner(cfg, root, model_choice, policy)
+            try:
+                for trial in range(episodes):
+                    results.append(runner(trial))
+                    progress.update()
+            finally:
+                runner.close()
+        else:
+            context = multiprocessing.get_context("fork")
+            with context.Pool(workers, initializer=_worker_init, initargs=(cfg, root, model_choice, policy)) as pool:
+                for result in pool.imap_unordered(_worker_trial, range(episodes)):
+                    results.append(result)
+                    progress.update()
+    finally:
+        progress.close()
+    return sorted(results, key=lambda result: result[0]["trial"])
+
+
+def evaluate_policy(cfg: Config, root: Path, policy: str, out_dir: Path) -> dict[str, Any]:
+    """Evaluate one policy of the run in ``root``; writes trials.csv and trace.csv to ``out_dir``."""
+    model_choice = resolve_model_choice(root, cfg.eval.model)
+    results = run_trials(cfg, root, model_choice, policy)
+    rows = [row for row, _ in results]
+    keys = [(int(r["reached_goal"]), -r["duration_s"] if r["reached_goal"] else r["duration_s"]) for r in rows]
+    best = max(range(len(rows)), key=lambda i: (keys[i], -i))  # first fastest success, else first longest
+    out_dir.mkdir(parents=True, exist_ok=True)
+    trials = pd.DataFrame(rows, columns=list(TRIAL_COLUMNS))
+    trials.to_csv(out_dir / "trials.csv", index=False)
+    _trace_frame(results[best][1]).to_csv(out_dir / "trace.csv", index=False, float_format="%.6g")
+    summary: dict[str, Any] = summarize_trials(trials)
+    meta = read_meta(root)
+    summary.update(
+        policy=policy,
+        deterministic=policy == "deterministic",
+        model=model_choice,
+        model_timesteps=(meta.get("best_model") or {}).get("timesteps") if model_choice == "best" else meta.get("timesteps_done"),
+        mean_abs_final_y_m=float(trials["final_y_m"].abs().mean()),
+    )
+    return summary
+
+
+def evaluation_policies(cfg: Config) -> list[str]:
+    """The main policy (``eval.deterministic``) first, then the extra ones, without repeats."""
+    main = "deterministic" if cfg.eval.deterministic else "stochastic"
+    return [main] + [p for p in dict.fromkeys(cfg.eval.extra_policies) if p != main]
+
+
+def evaluate(cfg: Config, root: Path) -> dict[str, dict[str, Any]]:
+    """Every policy of ``evaluation_policies``; returns their summaries, the main one first."""
     env_cfg = cfg.env
     if cfg.eval.time_limit_s is not None:
         env_cfg = dataclasses.replace(env_cfg, eval_time_limit_s=cfg.eval.time_limit_s)
     run_cfg = dataclasses.replace(cfg, env=env_cfg)
-    from gaitlab.learn.train import latent_source_for
-
-    env = LocomotionEnv(run_cfg, latent_source=latent_source_for(run_cfg), evaluation=True)
-    if env.observation_space.shape != model.observation_space.shape:
-        raise ConfigError(
-            f"run_dir: the policy expects observations of shape {model.observation_space.shape}, "
-            f"the env gives {env.observation_space.shape}; evaluate with the run's own config"
-        )
-    rows, best_trace, best_key = [], [], (-1, -1.0)
-    try:
-        for trial in tqdm(range(cfg.eval.episodes), desc="evaluating", unit="trial"):
-            row, trace = run_trial(env, model, normalizer, cfg.eval.seed_base + trial, cfg.eval.deterministic)
-            row["trial"] = trial
-            rows.append(row)
-            key = (int(row["reached_goal"]), row["duration_s"] if not row["reached_goal"] else -row["duration_s"])
-            if key > best_key:  # first successful (fastest) trial, else the longest
-                best_key, best_trace = key, trace
-    finally:
-        env.close()
-    paths.trials.parent.mkdir(parents=True, exist_ok=True)
-    trials = pd.DataFrame(rows, columns=list(TRIAL_COLUMNS))
-    trials.to_csv(paths.trials, index=False)
-    pd.DataFrame(best_trace, columns=TRACE_COLUMNS).to_csv(paths.trace, index=False, float_format="%.6g")
-    summary = summarize_trials(trials)
-    summary["deterministic"] = cfg.eval.deterministic
-    return summary
+    paths = RunPaths(root)
+    summaries = {}
+    for index, policy in enumerate(evaluation_policies(cfg)):
+        out_dir = paths.eval_dir(None if index == 0 else policy)
+        summaries[policy] = evaluate_policy(run_cfg, root, policy, out_dir)
+    return summaries
 
 
-def format_summary(summary: dict[str, float]) -> str:
+def format_summary(summary: dict[str, Any]) -> str:
     """The thesis-style row (Tables 4.3/4.5/4.7)."""
     goal = "N/A" if math.isnan(summary["mean_goal_time_s"]) else f"{summary['mean_goal_time_s']:.2f}"
-    policy = "deterministic" if summary.get("deterministic", True) else "stochastic"
+    policy = summary.get("policy") or ("deterministic" if summary.get("deterministic", True) else "stochastic")
+    model = summary.get("model", "final")
     return (
         f"mean final pose [m] {summary['mean_final_x_m']:.2f} | mean goal time [s] {goal} | "
-        f"success rate {100 * summary['success_rate']:.0f}% ({summary['trials']} trials, {policy} policy)"
+        f"success rate {100 * summary['success_rate']:.0f}% ({summary['trials']} trials, {policy} policy, "
+        f"{model} model)"
     )

@@ -21,9 +21,11 @@ from stable_baselines3.common.logger import Logger, TensorBoardOutputFormat
 from stable_baselines3.common.utils import set_random_seed
 from stable_baselines3.common.vec_env import VecEnv, VecMonitor, VecNormalize
 
-from gaitlab.config import EXECUTION_ONLY_KEYS, Config, ConfigError, to_yaml
+from gaitlab.config import EVAL_POLICIES, EXECUTION_ONLY_KEYS, Config, ConfigError, to_yaml
 from gaitlab.envs.locomotion import LocomotionEnv
-from gaitlab.learn.callbacks import AppendingCSVWriter, EpisodeLog, RolloutCheckpoint, StopOnSignal, UpdateThreads
+from gaitlab.learn.callbacks import (
+    AppendingCSVWriter, BestModel, EpisodeLog, RolloutCheckpoint, StopOnSignal, UpdateThreads,
+)
 from gaitlab.learn.vec_env import make_vec_env
 from gaitlab.runs import RunPaths, is_done, latest_checkpoint, now_iso, provenance, read_meta, update_meta
 
@@ -34,7 +36,8 @@ RESUMABLE_DIFFERENCES = (
     "task", "overwrite", "run_dir", "eval", "rollout", "bench",
     "train.total_timesteps", "ppo.total_timesteps", *EXECUTION_ONLY_KEYS,
 )
-RUN_FILES = ("config.yaml", "meta.json", "train", "tb", "checkpoints", "model.zip", "vecnormalize.pkl", "eval", "done")
+RUN_FILES = ("config.yaml", "meta.json", "train", "tb", "checkpoints", "model.zip", "vecnormalize.pkl",
+             "best_model.zip", "best_vecnormalize.pkl", "eval", "done")
 INFO_KEYWORDS = ("x_m", "reached_goal", "fell")
 # Scalars the training loop reads from step infos; the arrays stay in the worker processes.
 TRAINING_INFO_KEYS = (*INFO_KEYWORDS, "t_s", "y_m", "terrain", "sim_error")
@@ -134,15 +137,17 @@ def prepare_run_dir(cfg: Config, root: Path) -> Optional[tuple[int, Path, Path]]
                 f"to delete it and train again"
             )
         steps = extension[0]
-        if paths.trials.parent.is_dir():
-            paths.trials.parent.rename(root / f"eval_at_{steps}")
+        for policy in (None, *EVAL_POLICIES):
+            if paths.eval_dir(policy).is_dir():
+                suffix = "" if policy is None else f"_{policy}"
+                paths.eval_dir(policy).rename(root / f"eval_at_{steps}{suffix}")
         paths.done.unlink()
         update_meta(root, status="extending")
         print(f"gaitlab: extending finished run {root} from {steps} to {total_timesteps(cfg)} timesteps")
         truncate_logs(paths, steps)
         return extension
     if is_done(root):
-        for name in RUN_FILES:
+        for name in (*RUN_FILES, *(f"eval_{policy}" for policy in EVAL_POLICIES)):
             target = root / name
             if target.is_dir():
                 shutil.rmtree(target)
@@ -153,9 +158,11 @@ def prepare_run_dir(cfg: Config, root: Path) -> Optional[tuple[int, Path, Path]]
         _refuse_if_config_differs(paths, cfg, "an unfinished run")
     if checkpoint is None:
         # Nothing to resume: logs of an attempt that died before its first checkpoint go.
-        for name in ("train", "tb", "eval"):
+        for name in ("train", "tb", "eval", *(f"eval_{policy}" for policy in EVAL_POLICIES)):
             if (root / name).is_dir():
                 shutil.rmtree(root / name)
+        for path in (paths.best_model, paths.best_vecnormalize):
+            path.unlink(missing_ok=True)
     else:
         truncate_logs(paths, checkpoint[0])
     return checkpoint
@@ -264,6 +271,9 @@ def train(cfg: Config, root: Path) -> Path:
     saver = RolloutCheckpoint(paths, cfg.train.checkpoint_every)
     callbacks = [saver, EpisodeLog(paths.monitor, elapsed_before),
                  UpdateThreads(cfg.train.update_threads, cfg.train.torch_threads)]
+    if cfg.train.save_best:
+        best_so_far = (meta.get("best_model") or {}).get("ep_rew_mean") if (checkpoint and paths.best_model.exists()) else None
+        callbacks.insert(1, BestModel(paths, best_so_far))
     start_steps, start_time = model.num_timesteps, time.monotonic()
     try:
         with StopOnSignal(saver):

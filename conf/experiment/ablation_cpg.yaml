@@ -1,0 +1,27 @@
+# @package _global_
+# Issue 10's ablation: which difference from the thesis code keeps PPO+CPG from learning?
+# Plain env, Table 4.2 hyperparameters, 10^6 timesteps; each `ablation=` row changes one
+# switch from the defaults (conf/ablation/*.yaml says which).
+#   python -m gaitlab --multirun experiment=ablation_cpg                      # the whole grid
+#   python -m gaitlab --multirun experiment=ablation_cpg ablation=mapping_affine method=cpg seed=0
+# Runs land in multirun/ablation_cpg/<variant>/plain-<method>/seed=<seed>/;
+# python analysis/make_tables.py writes the ablation table, make_figures.py its curves.
+defaults:
+  - /ablation: default
+  - override /env: plain
+  - override /ppo: plain
+
+experiment_name: ablation_cpg
+train:
+  total_timesteps: 1000000
+eval:
+  episodes: 20
+  extra_policies: [stochastic]
+hydra:
+  sweep:
+    subdir: ${variant}/${env.name}-${method.name}/seed=${seed}
+  sweeper:
+    params:
+      ablation: default,mapping_affine,n_envs_32
+      method: cpg,cpg_mod
+      seed: 0,1,2
