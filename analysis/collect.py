@@ -85,7 +85,9 @@ THESIS_3_2 = (
 # Sections a task never reads are ignored too (``rollout``, ``bench``, ``collect`` for
 # training; everything outside ``vae`` for a VAE run). Everything else must agree.
 IGNORED_KEYS = (
-    "seed", "run_dir", "experiment_name", "overwrite", *EXECUTION_ONLY_KEYS,
+    "seed", "run_dir", "experiment_name", "variant", "overwrite", *EXECUTION_ONLY_KEYS,
+    # how a run was evaluated is compared as eval.policy and eval.model (see comparable_config)
+    "eval.deterministic", "eval.extra_policies", "eval.n_workers",
     "vae.out_dir", "vae.export_dir", "vae.progress_bar", "collect.progress_bar",
 )
 IGNORED_SECTIONS = {"train": ("rollout", "bench", "collect"), "vae": ()}
@@ -100,6 +102,7 @@ class Run:
     config: dict[str, Any]
     meta: dict[str, Any]
     flat: dict[str, Any] = field(default_factory=dict)
+    evaluation: Optional[str] = None  # None: eval/ (the main one); else eval_<policy>/
 
     @property
     def task(self) -> str:
@@ -109,14 +112,6 @@ class Run:
     def seed(self) -> int:
         return int(self.config.get("seed", 0))
 
-    @property
-    def name(self) -> str:
-        """Path relative to the root it was found under (stable across machines)."""
-        try:
-            rel = self.root.relative_to(self.base)
-        except ValueError:
-            rel = self.root
-        return str(rel) if str(rel) != "." else self.root.name
 
     def get(self, dotted: str, default: Any = None) -> Any:
         node: Any = self.config
@@ -127,12 +122,52 @@ class Run:
         return node
 
     @property
+    def summary(self) -> dict[str, Any]:
+        """meta.json's summary of this evaluation ({} when it has none)."""
+        if self.evaluation is None:
+            return self.meta.get("evaluation") or {}
+        return (self.meta.get("evaluations") or {}).get(self.evaluation) or {}
+
+    @property
+    def policy(self) -> str:
+        """Evaluation policy (deterministic | stochastic | expected): the extra evaluation's
+        name, else meta.json's evaluation, else the config's ``eval.deterministic``."""
+        if self.evaluation is not None:
+            return self.evaluation
+        summary = self.summary
+        if summary.get("policy"):
+            return str(summary["policy"])
+        if summary.get("deterministic") is not None:
+            return "deterministic" if summary["deterministic"] else "stochastic"
+        return "deterministic" if self.get("eval.deterministic", True) else "stochastic"
+
+    @property
     def deterministic(self) -> bool:
-        """Evaluation policy that produced eval/: meta.json's evaluation, else the config's."""
-        evaluation = self.meta.get("evaluation") or {}
-        if "deterministic" in evaluation and evaluation["deterministic"] is not None:
-            return bool(evaluation["deterministic"])
-        return bool(self.get("eval.deterministic", True))
+        return self.policy == "deterministic"
+
+    @property
+    def model(self) -> str:
+        """Which policy was evaluated: best (by training reward) or final (older runs: final)."""
+        return str(self.summary.get("model") or "final")
+
+    @property
+    def name(self) -> str:
+        """Path relative to the root it was found under (stable across machines), and the
+        extra evaluation's directory when this is one."""
+        try:
+            rel = self.root.relative_to(self.base)
+        except ValueError:
+            rel = self.root
+        name = str(rel) if str(rel) != "." else self.root.name
+        return name if self.evaluation is None else f"{name} (eval_{self.evaluation})"
+
+    def trials(self) -> pd.DataFrame:
+        """This evaluation's trials.csv."""
+        return runs.load_trials(self.root, self.evaluation)
+
+    def trace(self) -> pd.DataFrame:
+        """This evaluation's trace.csv."""
+        return runs.load_trace(self.root, self.evaluation)
 
     @property
     def sim_hours_per_timestep(self) -> float:
@@ -165,7 +200,8 @@ def _flatten(node: Any, prefix: str = "") -> dict[str, Any]:
 def comparable_config(run: Run, ignore_sections: Sequence[str] = ()) -> dict[str, Any]:
     """The run's config keys that must agree for pooling (ignored keys and sections dropped)."""
     flat = _flatten(run.config)
-    flat["eval.deterministic"] = run.deterministic  # a re-evaluation may differ from config.yaml
+    flat["eval.policy"] = run.policy  # a re-evaluation may differ from config.yaml
+    flat["eval.model"] = run.model
     ignored_sections = IGNORED_SECTIONS.get(run.task, ())
     kept = {}
     for key, value in flat.items():
@@ -177,8 +213,9 @@ def comparable_config(run: Run, ignore_sections: Sequence[str] = ()) -> dict[str
     return kept
 
 
-def load_runs(roots: Iterable[Path | str]) -> list[Run]:
-    """Every finished (``done``) run under ``roots``, each listed once."""
+def load_runs(roots: Iterable[Path | str], evaluations: bool = True) -> list[Run]:
+    """Every finished (``done``) run under ``roots``, each listed once; with ``evaluations``
+    also one more :class:`Run` per extra evaluation (``eval_<policy>/``) of a run."""
     found: dict[Path, Run] = {}
     for base in roots:
         base = Path(base)
@@ -191,7 +228,12 @@ def load_runs(roots: Iterable[Path | str]) -> list[Run]:
                 print(f"analysis: skipping {root}: it has `done` but no config.yaml", file=sys.stderr)
                 continue
             found[resolved] = run
-    return sorted(found.values(), key=lambda r: (str(r.base), r.name))
+    listed = list(found.values())
+    if evaluations:
+        for run in list(listed):
+            for policy in runs.extra_evaluations(run.root):
+                listed.append(Run(root=run.root, base=run.base, config=run.config, meta=run.meta, evaluation=policy))
+    return sorted(listed, key=lambda r: (str(r.base), r.name))
 
 
 @dataclass
@@ -214,8 +256,18 @@ class Group:
 
     @property
     def policy(self) -> str:
-        kinds = {("deterministic" if run.deterministic else "stochastic") for run in self.runs}
-        return "/".join(sorted(kinds))
+        """Evaluation policy (deterministic | stochastic | expected)."""
+        return "/".join(sorted({run.policy for run in self.runs}))
+
+    @property
+    def model(self) -> str:
+        """Evaluated model: best (by training reward) or final."""
+        return "/".join(sorted({run.model for run in self.runs}))
+
+
+def is_ablation(run: Run) -> bool:
+    """Whether a run belongs to an ablation sweep (``experiment_name`` ablation_*), not a table."""
+    return str(run.get("experiment_name", "")).startswith("ablation")
 
 
 def table_of(run: Run) -> Optional[str]:
@@ -224,6 +276,8 @@ def table_of(run: Run) -> Optional[str]:
         return "table_3_2"
     if run.task != "train":
         return None
+    if is_ablation(run):
+        return str(run.get("experiment_name"))
     for spec in RL_TABLES:
         if run.get("env.name") == spec.env and run.get("ppo.name") == spec.ppo:
             return spec.key
@@ -282,7 +336,7 @@ def group_runs(all_runs: Iterable[Run], training_only: bool = False) -> dict[str
     efficiency, where how a run was evaluated does not matter); copies of one training run
     that differ only in their evaluation then count once.
     """
-    all_runs = list(all_runs)
+    all_runs = [run for run in all_runs if not (training_only and run.evaluation is not None)]
     for run in all_runs:
         run.flat = comparable_config(run, ("eval",) if training_only else ())
     members: dict[tuple[str, str], list[Run]] = {}
@@ -298,6 +352,17 @@ def group_runs(all_runs: Iterable[Run], training_only: bool = False) -> dict[str
     for (table, key) in sorted(members, key=lambda tk: (tk[0], order.get(tk[1], 99), tk[1])):
         grouped.setdefault(table, []).extend(split_by_config(table, key, members[(table, key)]))
     return grouped
+
+
+def first_reward_crossing(run: Run, threshold: float) -> Optional[int]:
+    """First ``time/total_timesteps`` whose ``rollout/ep_rew_mean`` >= threshold, or None."""
+    if not runs.RunPaths(run.root).progress.exists():
+        return None
+    progress = runs.load_progress(run.root)
+    if "rollout/ep_rew_mean" not in progress.columns:
+        return None
+    hit = progress.loc[progress["rollout/ep_rew_mean"] >= threshold, "time/total_timesteps"]
+    return int(hit.iloc[0]) if len(hit) else None
 
 
 # ------------------------------------------------------------------------------------------

@@ -31,7 +31,7 @@ from matplotlib.ticker import EngFormatter, MaxNLocator  # noqa: E402
 if __package__ in (None, ""):  # run as a script: make `analysis` importable
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from analysis import collect  # noqa: E402
+from analysis import ablation, collect  # noqa: E402
 from analysis.collect import Group, Run  # noqa: E402
 from gaitlab import cpg  # noqa: E402  (pure numpy, no simulator: allowed in analysis/, DESIGN §1)
 from gaitlab import runs  # noqa: E402
@@ -258,7 +258,7 @@ def final_position_histograms(groups: Sequence[Group], table: str, figure: str, 
     groups = [g for g in groups if g.table == table and all(runs.RunPaths(r.root).trials.exists() for r in g.runs)]
     if not groups:
         raise Skip(f"no finished {table} runs; produce them with: {collect.TABLES[table].command}")
-    finals = [pd.concat([runs.load_trials(run.root)["final_x_m"] for run in g.runs]).to_numpy() for g in groups]
+    finals = [pd.concat([run.trials()["final_x_m"] for run in g.runs]).to_numpy() for g in groups]
     goal = float(groups[0].runs[0].get("env.goal_m", 10.0))
     low = min(0.0, math.floor(min(f.min() for f in finals)))
     high = max(goal + 1.0, math.ceil(max(f.max() for f in finals)))
@@ -294,7 +294,7 @@ def best_trace(groups: Sequence[Group], tables: Sequence[str]) -> tuple[Run, pd.
                 paths = runs.RunPaths(run.root)
                 if not (paths.trace.exists() and paths.trials.exists()):
                     continue
-                trials = runs.load_trials(run.root)
+                trials = run.trials()
                 reached = trials["reached_goal"].astype(bool)
                 # evaluate.py records the fastest successful trial if any, else the longest
                 goal_time = float(trials.loc[reached, "goal_time_s"].min()) if reached.any() else math.inf
@@ -306,7 +306,7 @@ def best_trace(groups: Sequence[Group], tables: Sequence[str]) -> tuple[Run, pd.
         commands = " or ".join(collect.TABLES[t].command for t in tables)
         raise Skip(f"no finished cpg_mod run with eval/trace.csv; produce them with: {commands}")
     key, run = min(candidates, key=lambda c: c[0])
-    return run, runs.load_trace(run.root), not key[0]
+    return run, run.trace(), not key[0]
 
 
 def _terrain_background(ax: plt.Axes, trace: pd.DataFrame) -> None:
@@ -377,6 +377,7 @@ class Data:
 
     evaluated: list[Group]
     trained: list[Group]
+    loaded: list[Run]  # every evaluation of every finished run (ablation sweeps group these themselves)
 
 
 FigureFn = Callable[[Data, Path], Path]
@@ -395,14 +396,50 @@ FIGURES: dict[str, FigureFn] = {
     "fig_4_8": lambda d, p: motor_positions(d.evaluated, ("table_4_5", "table_4_7"), "4.8", p),
     "fig_4_9": lambda d, p: reward_curves(d.trained, "table_4_7", "4.9", p),
     "fig_4_10": lambda d, p: final_position_histograms(d.evaluated, "table_4_7", "4.10", p),
+    "fig_ablation": lambda d, p: ablation_curves(d.loaded, p),
 }
+
+
+def ablation_curves(loaded: Sequence[Run], path: Path) -> Path:
+    """Training reward of every ablation variant, one panel per method; band: min-max over seeds."""
+    sweeps = ablation.ablation_groups(loaded)
+    if not sweeps:
+        raise Skip("no finished ablation runs; produce them with: python -m gaitlab --multirun experiment=ablation_cpg")
+    groups = [g for sweep in sweeps.values() for g in sweep if g.policy == "deterministic" or len(sweep) == 1]
+    seen, unique = set(), []
+    for group in groups or [g for sweep in sweeps.values() for g in sweep]:
+        if (group.experiment, group.variant, group.method) not in seen:  # one curve per training config
+            seen.add((group.experiment, group.variant, group.method))
+            unique.append(group)
+    methods = [m for m in collect.METHODS if any(g.method == m for g in unique)]
+    variants = sorted({g.variant for g in unique}, key=lambda v: (v != ablation.REFERENCE_VARIANT, v))
+    colors = {v: plt.get_cmap("tab10")(i % 10) for i, v in enumerate(variants)}
+    fig, axes = plt.subplots(1, len(methods), figsize=(6.2 * len(methods), 4.6), squeeze=False, sharey=True)
+    for ax, method in zip(axes[0], methods):
+        for group in (g for g in unique if g.method == method):
+            curves = ablation.learning_curves(group)
+            if curves is None:
+                continue
+            grid, stacked = curves
+            width = 2.4 if group.variant == ablation.REFERENCE_VARIANT else 1.5
+            ax.plot(grid, stacked.mean(axis=0), color=colors[group.variant], lw=width,
+                    label=f"{group.variant} ({len(stacked)} seed{'s' if len(stacked) > 1 else ''})")
+            if len(stacked) > 1:
+                ax.fill_between(grid, stacked.min(axis=0), stacked.max(axis=0), color=colors[group.variant], alpha=0.15, lw=0)
+        ax.set_title(f"{collect.METHOD_LABELS.get(method, method)}, plain environment")
+        ax.set_xlabel("timesteps")
+        ax.xaxis.set_major_formatter(EngFormatter(sep=""))
+        ax.legend(loc="upper left", fontsize=8)
+    axes[0][0].set_ylabel("mean training episode reward (last 100)")
+    fig.suptitle("Ablation: training reward per variant (line: mean over seeds, band: min-max)", fontsize=12)
+    return _save(fig, path)
 
 
 def make_figures(roots: Sequence[Path], out: Path, only: Optional[Sequence[str]] = None) -> dict[str, Optional[Path]]:
     """Draw the selected figures; returns name -> PNG path (None when skipped for lack of data)."""
     loaded = collect.load_runs(roots)
     data = Data(*([g for table in collect.group_runs(loaded, training_only=t).values() for g in table]
-                  for t in (False, True)))
+                  for t in (False, True)), loaded=loaded)
     made: dict[str, Optional[Path]] = {}
     for name in only or FIGURES:
         try:

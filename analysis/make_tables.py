@@ -38,7 +38,7 @@ import pandas as pd
 if __package__ in (None, ""):  # run as a script: make `analysis` importable
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from analysis import collect  # noqa: E402
+from analysis import ablation, collect  # noqa: E402
 from analysis.collect import Group, TableSpec  # noqa: E402
 from gaitlab import runs  # noqa: E402
 
@@ -125,7 +125,7 @@ def rl_row(group: Group, spec: TableSpec) -> dict[str, Any]:
     """Numbers of one row: per-seed means, intervals, pooled success, thesis values."""
     final_x, goal_time, successes, trials = [], [], 0, 0
     for run in group.runs:
-        table = runs.load_trials(run.root)
+        table = run.trials()
         reached = table["reached_goal"].astype(bool)
         final_x.append(float(table["final_x_m"].mean()))
         goal_time.append(float(table.loc[reached, "goal_time_s"].mean()) if reached.any() else math.nan)
@@ -143,6 +143,7 @@ def rl_row(group: Group, spec: TableSpec) -> dict[str, Any]:
         "label": group.label,
         "split": group.split,
         "policy": group.policy,
+        "model": group.model,
         "seeds": seeds_text(group.seeds),
         "n_seeds": n,
         "trials": trials,
@@ -181,15 +182,16 @@ def rl_markdown(spec: TableSpec, rows: list[dict[str, Any]]) -> str:
             f"[{100 * r['success_rate_ci_low']:.0f}%, {100 * r['success_rate_ci_high']:.0f}%]"
         )
         body.append([
-            r["label"], r["policy"], r["seeds"], str(r["trials"]), fmt_span(r),
+            r["label"], f"{r['policy']}, {r['model']} model", r["seeds"], str(r["trials"]), fmt_span(r),
             fmt_ci(r["mean_final_x_m"], r["mean_final_x_m_ci_low"], r["mean_final_x_m_ci_high"], r["n_seeds"]),
             fmt(r["thesis_mean_final_x_m"]),
             goal, fmt(r["thesis_mean_goal_time_s"]),
             success, f"{100 * r['thesis_success_rate']:.0f}%",
         ])
-    policies = sorted({r["policy"] for r in rows})
-    notes = (f"Evaluation policy: {', '.join(policies)} (meta.json's evaluation, else the config's "
-             f"eval.deterministic). {STATS_NOTE}")
+    policies = sorted({f"{r['policy']}, {r['model']} model" for r in rows})
+    notes = (f"Evaluation policy: {'; '.join(policies)} (deterministic: the Gaussian's mean, SB3's convention; "
+             f"stochastic: sampled, as the thesis code's rollout script; expected: E[clip(mu + sigma eps)]; "
+             f"best model: the best mean training reward, as the thesis code kept; older runs: final). {STATS_NOTE}")
     mixed = [r["label"] for r in rows if ";" in r["commits"]]
     if mixed:
         notes += f" Rows pooling runs of several code versions (see the csv's commits): {', '.join(mixed)}."
@@ -276,17 +278,6 @@ def vae_markdown(rows: list[dict[str, Any]]) -> str:
 # Sample efficiency
 
 
-def first_reward_crossing(run: collect.Run, threshold: float) -> Optional[int]:
-    """First ``time/total_timesteps`` whose ``rollout/ep_rew_mean`` >= threshold, or None."""
-    if not runs.RunPaths(run.root).progress.exists():
-        return None
-    progress = runs.load_progress(run.root)
-    if "rollout/ep_rew_mean" not in progress.columns:
-        return None
-    hit = progress.loc[progress["rollout/ep_rew_mean"] >= threshold, "time/total_timesteps"]
-    return int(hit.iloc[0]) if len(hit) else None
-
-
 def first_success_crossing(run: collect.Run, threshold: float, window: int) -> Optional[int]:
     """Timesteps of the first training episode where the rolling ``reached_goal`` rate >= threshold."""
     if not runs.RunPaths(run.root).monitor.exists():
@@ -309,7 +300,7 @@ def efficiency_row(group: Group, reward: float, success: float, window: int) -> 
         "reward_threshold": reward, "success_threshold": success, "success_window": window,
     }
     for name, crossings in (
-        ("reward", [first_reward_crossing(run, reward) for run in group.runs]),
+        ("reward", [collect.first_reward_crossing(run, reward) for run in group.runs]),
         ("success", [first_success_crossing(run, success, window) for run in group.runs]),
     ):
         steps = [float(c) for c in crossings if c is not None]
@@ -426,6 +417,10 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
         markdown = no_runs("Sample efficiency", "python -m gaitlab --multirun experiment=table_4_3   (or table_4_5, table_4_7)")
     write(out, "sample_efficiency", markdown, efficiency_rows)
     sections.append(markdown)
+
+    for experiment, markdown, rows in ablation.build_ablation_tables(loaded, reward):
+        write(out, experiment, markdown, rows)
+        sections.append(markdown)
     return "\n\n".join(sections) + "\n"
 
 

@@ -53,21 +53,37 @@ def run_train(cfg: Config) -> dict[str, float]:
 
 def run_evaluate(cfg: Config) -> dict[str, float]:
     """Re-evaluate an existing run with this command's ``eval.*`` settings."""
-    from gaitlab.learn.evaluate import evaluate, format_summary, load_run_config
-    from gaitlab.runs import RunPaths, update_meta
+    from gaitlab.learn.evaluate import evaluate, evaluation_policies, format_summary, load_run_config
+    from gaitlab.runs import RunPaths, read_meta, update_meta
 
     root = resolve_run_dir(cfg)
     run_cfg = dataclasses.replace(load_run_config(root), eval=cfg.eval, run_dir=str(root))
-    if RunPaths(root).trials.exists() and not cfg.overwrite:
+    paths = RunPaths(root)
+    policies = evaluation_policies(run_cfg)
+    previous = read_meta(root).get("evaluation") or {}
+    held = previous.get("policy") or ("stochastic" if previous.get("deterministic") is False else "deterministic")
+    if paths.trials.exists() and held != policies[0] and not cfg.overwrite:
         raise ConfigError(
-            f"run_dir: {root} already has eval/trials.csv; add overwrite=true to replace its evaluation"
+            f"run_dir: {root}/eval holds the {held} evaluation; add overwrite=true to replace it with the "
+            f"{policies[0]} one, or keep it and list {policies[0]} in eval.extra_policies"
         )
-    summaries = evaluate(run_cfg, root)
-    summary = next(iter(summaries.values()))
-    update_meta(root, evaluation=summary, evaluations=summaries)
+    done = [p for i, p in enumerate(policies) if (paths.eval_dir(None if i == 0 else p) / "trials.csv").exists()]
+    if done and not cfg.overwrite:
+        if len(done) == len(policies):
+            raise ConfigError(
+                f"run_dir: {root} already has the evaluations {', '.join(done)}; add overwrite=true to replace "
+                f"them, or name another policy in eval.extra_policies"
+            )
+        print(f"gaitlab: keeping the existing evaluations {', '.join(done)} (overwrite=true redoes them)")
+    skip = () if cfg.overwrite else tuple(done)
+    summaries = evaluate(run_cfg, root, skip=skip)
+    meta = read_meta(root)
+    merged = {**(meta.get("evaluations") or {}), **summaries}
+    main = merged.get(policies[0]) or next(iter(summaries.values()))
+    update_meta(root, evaluation=main, evaluations=merged)
     for one in summaries.values():
         print(f"{run_cfg.env.name}-{run_cfg.method.name} seed={run_cfg.seed}: {format_summary(one)}")
-    return summary
+    return main
 
 
 def run_task(cfg: Config) -> None:

@@ -197,6 +197,8 @@ class MethodConfig:
         _check_range("method.knee_range_rad", self.knee_range_rad)
 
 
+# gaitlab.cpg.CODE_PHASE_OFFSETS_RAD (config.py imports nothing of gaitlab's, so it is repeated).
+CODE_PHASE_OFFSETS_RAD = (0.0, 3 * math.pi / 2, math.pi, math.pi / 2)
 # The thesis code's start gait (DESIGN §4.9): f, A_h, A_st, A_sw, d uniform; o_h = 0, o_k = 0.7.
 CODE_INIT_RANGES = ((1.5, 5.0), (0.1, 0.5), (0.01, 0.2), (0.3, 0.7), (0.3, 0.7), (0.0, 0.0), (0.7, 0.7))
 
@@ -205,16 +207,17 @@ CODE_INIT_RANGES = ((1.5, 5.0), (0.1, 0.5), (0.01, 0.2), (0.3, 0.7), (0.3, 0.7),
 class CPGParamsConfig:
     """A full set of the seven CPG parameters (Eqs 3.4-3.10), thesis convention.
 
-    The defaults are the open-loop gait of ``task=rollout``: chosen from a grid over
-    f, A_h, A_sw, d, o_k as one that walks ~10 m in 10 s on the plain floor, upright and
-    straight (see the README).
+    The defaults are the open-loop gait of ``task=rollout``: chosen from a grid of 72 gaits
+    over f, A_h, A_sw, d with the thesis code's phase order as one that walks 10 m in 9.0 s on
+    the plain floor, upright and straight (0.12 m drift). With gaitlab's first (leading) phase
+    order f = 3.5, d = 0.6 walked 10 m in 9.9 s; under the code's order that gait falls at 1.7 s.
     """
 
-    f: float = 3.5
+    f: float = 4.0
     A_h: float = 0.2
     A_st: float = 0.05
     A_sw: float = 0.3
-    d: float = 0.6
+    d: float = 0.75
     o_h: float = 0.0
     o_k: float = 0.7
 
@@ -227,12 +230,11 @@ class CPGConfig:
     freq_range: list[float] = field(default_factory=lambda: [1.5, 4.0])
     # FL, BR, FR, BL. Default: the thesis code's order (each leg lags the previous by 90 deg,
     # DESIGN §4.7); [0, pi/2, pi, 3pi/2] is gaitlab's first (leading) order.
-    phase_offsets_rad: list[float] = field(
-        default_factory=lambda: [0.0, 3 * math.pi / 2, math.pi, math.pi / 2]
-    )
+    phase_offsets_rad: list[float] = field(default_factory=lambda: list(CODE_PHASE_OFFSETS_RAD))
     # Start gait at reset: [low, high] per parameter (f, A_h, A_st, A_sw, d, o_h, o_k), drawn
     # uniformly; the default is the thesis code's. null draws uniformly over Table 3.5.
-    init_ranges: Optional[list[list[float]]] = field(default_factory=lambda: [list(r) for r in CODE_INIT_RANGES])
+    # typed Any inside: OmegaConf's nested float lists reject ints such as [0, 0]
+    init_ranges: Optional[list[Any]] = field(default_factory=lambda: [list(r) for r in CODE_INIT_RANGES])
     knee_phase_shift_rad: float = 0.0
     hip_direction: float = -1.0
     knee_direction: float = -1.0
@@ -245,7 +247,11 @@ class CPGConfig:
         if self.init_ranges is not None:
             _require(len(self.init_ranges) == 7, "cpg.init_ranges", "expected 7 [low, high] pairs (f, A_h, A_st, A_sw, d, o_h, o_k)")
             for name, pair in zip(("f", "A_h", "A_st", "A_sw", "d", "o_h", "o_k"), self.init_ranges):
-                _require(len(pair) == 2 and pair[0] <= pair[1], "cpg.init_ranges", f"{name}: need [low, high] with low <= high, got {list(pair)}")
+                numeric = isinstance(pair, (list, tuple)) and len(pair) == 2 and all(
+                    isinstance(v, (int, float)) and not isinstance(v, bool) for v in pair)
+                _require(numeric and pair[0] <= pair[1], "cpg.init_ranges",
+                         f"{name}: need [low, high] numbers with low <= high, got {pair}")
+            self.init_ranges = [[float(lo), float(hi)] for lo, hi in self.init_ranges]
             _require(self.init_ranges[0][0] >= 0, "cpg.init_ranges", "f: frequencies must be >= 0 Hz")
             _require(0 < self.init_ranges[4][0] and self.init_ranges[4][1] < 1, "cpg.init_ranges", "d: duty factors must lie in (0, 1)")
         _require(self.hip_direction in (-1.0, 1.0), "cpg.hip_direction", "must be -1 or 1")
@@ -368,7 +374,7 @@ class EvalConfig:
     deterministic: bool = True
     # More evaluations after the main one (eval/), each in eval_<policy>/: deterministic,
     # stochastic, or expected (the mean of the clipped Gaussian action, E[clip(mu + sigma eps)]).
-    extra_policies: list[str] = field(default_factory=lambda: ["stochastic"])
+    extra_policies: list[str] = field(default_factory=lambda: ["stochastic", "expected"])
     # Which policy to evaluate: best (the thesis code's best training reward) or final.
     model: str = "best"
     seed_base: int = 1_000_000

@@ -25,6 +25,9 @@ PARAM_NAMES: tuple[str, ...] = ("f", "A_h", "A_st", "A_sw", "d", "o_h", "o_k")
 LEG_ORDER: tuple[str, ...] = ("FL", "BR", "FR", "BL")
 # Eq 3.4: fixed sequential 90 degree shift in the order FL, BR, FR, BL (DESIGN section 4.7).
 DEFAULT_PHASE_OFFSETS_RAD: tuple[float, ...] = (0.0, math.pi / 2, math.pi, 3 * math.pi / 2)
+# The thesis code's offsets (FR 0, FL pi, RR pi/2, RL 3pi/2) in LEG_ORDER: each leg lags the
+# previous one by 90 degrees (a lateral-sequence walk); gaitlab's config default.
+CODE_PHASE_OFFSETS_RAD: tuple[float, ...] = (0.0, 3 * math.pi / 2, math.pi, math.pi / 2)
 
 TWO_PI = 2.0 * math.pi
 _PI = math.pi

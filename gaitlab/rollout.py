@@ -13,19 +13,12 @@ import numpy as np
 
 from gaitlab import cpg
 from gaitlab.config import Config
-from gaitlab.envs.actions import normalize
 from gaitlab.envs.locomotion import LocomotionEnv
 
 
 def held_action(env: LocomotionEnv, params: np.ndarray) -> np.ndarray:
     """The constant policy action that holds ``params`` (CPG) or the stand pose (direct)."""
-    model = env.actions
-    action = np.zeros(env.action_space.shape, dtype=np.float32)
-    if env.uses_cpg:
-        action[:7] = normalize(params, model.low, model.high)
-    else:
-        action[:] = normalize(model.initial_targets, model.low, model.high)
-    return np.clip(action, -1.0, 1.0)
+    return env.actions.hold_action(params if env.uses_cpg else None).astype(np.float32)
 
 
 def run_rollout(cfg: Config) -> dict[str, Any]:

@@ -216,9 +216,21 @@ def find_runs(roots: Iterable[Path | str]) -> list[Path]:
     return sorted(runs)
 
 
-def load_trials(root: Path | str) -> pd.DataFrame:
-    """``eval/trials.csv`` of one run."""
-    return pd.read_csv(RunPaths(Path(root)).trials)
+def extra_evaluations(root: Path | str) -> list[str]:
+    """Policies of the run's extra evaluations (``eval_<policy>/trials.csv``), sorted.
+
+    ``eval_at_<steps>*/`` (evaluations before a run was extended) are not among them."""
+    found = []
+    for trials in Path(root).glob("eval_*/trials.csv"):
+        name = trials.parent.name
+        if not name.startswith("eval_at_"):
+            found.append(name[len("eval_"):])
+    return sorted(found)
+
+
+def load_trials(root: Path | str, policy: Optional[str] = None) -> pd.DataFrame:
+    """``eval/trials.csv`` of one run, or ``eval_<policy>/trials.csv`` of an extra evaluation."""
+    return pd.read_csv(RunPaths(Path(root)).eval_dir(policy) / "trials.csv")
 
 
 def load_progress(root: Path | str) -> pd.DataFrame:
@@ -250,6 +262,7 @@ def read_config(root: Path | str) -> dict[str, Any]:
     return (yaml.safe_load(path.read_text()) or {}) if path.exists() else {}
 
 
-def load_trace(root: Path | str) -> pd.DataFrame:
-    """``eval/trace.csv`` (one row per control step of one recorded trial) of one run."""
-    return pd.read_csv(RunPaths(Path(root)).trace)
+def load_trace(root: Path | str, policy: Optional[str] = None) -> pd.DataFrame:
+    """``eval/trace.csv`` (one row per control step of one recorded trial) of one run, or of
+    its extra evaluation ``eval_<policy>/``."""
+    return pd.read_csv(RunPaths(Path(root)).eval_dir(policy) / "trace.csv")

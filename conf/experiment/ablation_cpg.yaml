@@ -16,7 +16,7 @@ train:
   total_timesteps: 1000000
 eval:
   episodes: 20
-  extra_policies: [stochastic]
+  extra_policies: [stochastic, expected]
 hydra:
   sweep:
     subdir: ${variant}/${env.name}-${method.name}/seed=${seed}

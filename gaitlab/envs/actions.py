@@ -73,6 +73,10 @@ class ActionModel:
         """Motor targets for one control step (advances the CPG where there is one)."""
         raise NotImplementedError
 
+    def hold_action(self, params: Optional[np.ndarray]) -> np.ndarray:
+        """The constant action that holds CPG ``params`` (no residuals), or the stand pose."""
+        raise NotImplementedError
+
 
 class DirectActions(ActionModel):
     """PPO picks the 8 hip/knee targets directly, within Table 3.4's motor ranges."""
@@ -96,6 +100,11 @@ class DirectActions(ActionModel):
         if self.mapping == "clip":
             return clip_box(action, self.motor_low, self.motor_high)
         return rescale(action, self.motor_low, self.motor_high)
+
+    def hold_action(self, params: Optional[np.ndarray]) -> np.ndarray:
+        if self.mapping == "clip":
+            return self.initial_targets.copy()
+        return normalize(self.initial_targets, self.motor_low, self.motor_high)
 
 
 class CPGActions(ActionModel):
@@ -144,6 +153,14 @@ class CPGActions(ActionModel):
     def targets(self, action: np.ndarray) -> np.ndarray:
         return self._to_motor(*self.cpg.step(self.target_params(action)))
 
+    def hold_action(self, params: Optional[np.ndarray]) -> np.ndarray:
+        params = np.asarray(params, dtype=np.float64)
+        if self.mapping == "affine":
+            return clip_unit(normalize(params, self.param_low, self.param_high))
+        action = clip_box(params, self.param_low, self.param_high)
+        action[0] = (action[0] - self._freq_low) / self._freq_span
+        return action
+
 
 class ModulatedCPGActions(CPGActions):
     """``cpg_mod``: the 7 CPG parameters plus 8 residuals in [-residual_rad, residual_rad]."""
@@ -168,6 +185,10 @@ class ModulatedCPGActions(CPGActions):
     def targets(self, action: np.ndarray) -> np.ndarray:
         motor = super().targets(action)
         return motor + self.residuals(action)
+
+    def hold_action(self, params: Optional[np.ndarray]) -> np.ndarray:
+        zero_residual = 0.5 if self.residual_mapping == "code" else 0.0
+        return np.concatenate([super().hold_action(params), np.full(8, zero_residual)])
 
 
 def make_action_model(method: MethodConfig, cpg_cfg: CPGConfig, dt_s: float) -> ActionModel:

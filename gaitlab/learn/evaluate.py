@@ -251,8 +251,9 @@ def evaluation_policies(cfg: Config) -> list[str]:
     return [main] + [p for p in dict.fromkeys(cfg.eval.extra_policies) if p != main]
 
 
-def evaluate(cfg: Config, root: Path) -> dict[str, dict[str, Any]]:
-    """Every policy of ``evaluation_policies``; returns their summaries, the main one first."""
+def evaluate(cfg: Config, root: Path, skip: tuple[str, ...] = ()) -> dict[str, dict[str, Any]]:
+    """Every policy of ``evaluation_policies`` but those in ``skip``; returns their summaries,
+    the main one first."""
     env_cfg = cfg.env
     if cfg.eval.time_limit_s is not None:
         env_cfg = dataclasses.replace(env_cfg, eval_time_limit_s=cfg.eval.time_limit_s)
@@ -260,6 +261,8 @@ def evaluate(cfg: Config, root: Path) -> dict[str, dict[str, Any]]:
     paths = RunPaths(root)
     summaries = {}
     for index, policy in enumerate(evaluation_policies(cfg)):
+        if policy in skip:
+            continue
         out_dir = paths.eval_dir(None if index == 0 else policy)
         summaries[policy] = evaluate_policy(run_cfg, root, policy, out_dir)
     return summaries

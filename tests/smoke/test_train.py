@@ -26,6 +26,7 @@ TINY = [
     "train.progress_bar=false",
     "eval.episodes=2",
     "eval.time_limit_s=0.5",
+    "env.time_limit_s=0.2",  # training episodes end, so SB3 logs ep_rew_mean and a best model is kept
 ]
 
 
@@ -56,6 +57,18 @@ def assert_run_contract(root: Path, total: int):
     assert set(trace["terrain"]) <= {"flat", "ramp"}
     progress = pd.read_csv(paths.progress)
     assert progress["time/total_timesteps"].tolist() == list(range(256, total + 1, 256))
+    # the best model by training reward, as the thesis code kept it, is what was evaluated
+    assert paths.best_model.is_file() and paths.best_vecnormalize.is_file()
+    best = meta["best_model"]
+    assert best["timesteps"] in progress["time/total_timesteps"].tolist()
+    logged = progress.loc[progress["time/total_timesteps"] == best["timesteps"], "rollout/ep_rew_mean"]
+    assert best["ep_rew_mean"] == pytest.approx(float(logged.iloc[0]), abs=1e-2)
+    assert best["ep_rew_mean"] == pytest.approx(progress["rollout/ep_rew_mean"].max(), abs=1e-2)
+    assert meta["evaluation"]["model"] == "best" and meta["evaluation"]["policy"] == "deterministic"
+    # the extra evaluation (eval.extra_policies, default [stochastic]) sits in eval_stochastic/
+    stochastic = pd.read_csv(paths.eval_dir("stochastic") / "trials.csv")
+    assert list(stochastic.columns) == list(TRIAL_COLUMNS) and len(stochastic) == 2
+    assert meta["evaluations"]["stochastic"]["policy"] == "stochastic"
 
 
 @pytest.mark.parametrize("env, method", [("plain", "cpg_mod"), ("slope", "direct")])
@@ -138,6 +151,21 @@ def test_evaluate_task_reevaluates_a_finished_run(tmp_path):
                      "eval.deterministic=false", "overwrite=true")
     assert "stochastic policy" in result.stdout
     assert len(pd.read_csv(root / "eval" / "trials.csv")) == 3 and (root / "model.zip").exists()
+
+
+def test_evaluate_task_adds_a_missing_policy_and_keeps_the_others(tmp_path):
+    root = tmp_path / "run"
+    gaitlab(*TINY, "eval.extra_policies=[stochastic]", f"run_dir={root}")
+    before = {name: (root / name / "trials.csv").read_bytes() for name in ("eval", "eval_stochastic")}
+    result = gaitlab("task=evaluate", f"run_dir={root}", "eval.episodes=2", "eval.time_limit_s=0.5",
+                     "eval.extra_policies=[stochastic,expected]")
+    assert "keeping the existing evaluations deterministic, stochastic" in result.stdout
+    assert "expected policy" in result.stdout and "deterministic policy" not in result.stdout
+    assert {name: (root / name / "trials.csv").read_bytes() for name in before} == before
+    assert len(pd.read_csv(root / "eval_expected" / "trials.csv")) == 2
+    meta = json.loads((root / "meta.json").read_text())
+    assert set(meta["evaluations"]) == {"deterministic", "stochastic", "expected"}
+    assert meta["evaluation"]["policy"] == "deterministic"
 
 
 @pytest.mark.parametrize(

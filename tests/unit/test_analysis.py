@@ -36,13 +36,13 @@ def test_tables_reproduce_the_committed_golden_tables_exactly(tmp_path, capsys):
 
 
 def test_golden_tables_cover_every_table_and_both_evaluation_policies():
-    for key in ("table_3_2", "table_4_3", "table_4_5", "table_4_7", "sample_efficiency"):
+    for key in ("table_3_2", "table_4_3", "table_4_5", "table_4_7", "sample_efficiency", "ablation_cpg"):
         assert (EXPECTED / f"{key}.csv").exists(), key
     plain = pd.read_csv(EXPECTED / "table_4_3.csv")
     cpg = plain[plain["method"] == "cpg"]
     # plain-cpg-stochastic: config.yaml says deterministic, meta.json's re-evaluation does not
     assert sorted(cpg["policy"]) == ["deterministic", "stochastic"]
-    assert set(cpg["split"]) == {"eval.deterministic=true", "eval.deterministic=false"}
+    assert set(cpg["split"]) == {"eval.policy=deterministic", "eval.policy=stochastic"}
     assert (plain["n_seeds"] == 2).all()
     assert plain["thesis_success_rate"].tolist() == [0.0, 0.98, 0.98, 0.78]
 
@@ -144,3 +144,15 @@ def test_analysis_imports_neither_pybullet_nor_torch():
     result = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True, timeout=120,
                             env={**os.environ, "MPLBACKEND": "Agg"})
     assert result.returncode == 0, result.stderr
+
+
+def test_ablation_rows_name_the_switch_they_change_and_stay_out_of_table_4_3():
+    rows = pd.read_csv(EXPECTED / "ablation_cpg.csv").fillna("")
+    assert set(zip(rows["variant"], rows["policy"])) == {
+        ("default", "deterministic"), ("default", "stochastic"),
+        ("mapping_affine", "deterministic"), ("mapping_affine", "stochastic")}
+    assert set(rows.loc[rows["variant"] == "default", "differs_in"]) == {""}
+    assert set(rows.loc[rows["variant"] == "mapping_affine", "differs_in"]) == {"method.action_mapping=affine"}
+    assert set(rows.loc[rows["variant"] == "default", "n_seeds"]) == {2}
+    plain = pd.read_csv(EXPECTED / "table_4_3.csv")
+    assert not plain["runs"].str.contains("ablation").any()

@@ -61,3 +61,38 @@ def test_command_line_config_error_exits_nonzero_with_one_message():
     assert result.returncode == 2
     assert "env.time_limit_s: must be positive" in result.stderr
     assert "Traceback" not in result.stderr
+
+
+@pytest.mark.parametrize(
+    "override, key",
+    [
+        ("method.action_mapping=linear", "method.action_mapping"),
+        ("method.residual_mapping=zero", "method.residual_mapping"),
+        ("cpg.init_ranges=[[1.5,5.0]]", "cpg.init_ranges"),
+        ("cpg.init_ranges=[[1.5,5.0],[0.1,0.5],[0.01,0.2],[0.3,0.7],[0.0,0.7],[0,0],[0.7,0.7]]", "cpg.init_ranges"),
+        ("cpg.init_ranges=[[5.0,1.5],[0.1,0.5],[0.01,0.2],[0.3,0.7],[0.3,0.7],[0,0],[0.7,0.7]]", "cpg.init_ranges"),
+        ("eval.extra_policies=[greedy]", "eval.extra_policies"),
+        ("eval.model=last", "eval.model"),
+    ],
+)
+def test_issue_10_switches_reject_bad_values_by_name(override, key):
+    with pytest.raises(ConfigError, match=key.replace(".", r"\.")):
+        load_config([override])
+
+
+def test_defaults_follow_the_thesis_code():
+    cfg = load_config(["method=cpg_mod"])
+    assert cfg.method.action_mapping == "clip" and cfg.method.residual_mapping == "code"
+    assert cfg.cpg.init_ranges[0] == [1.5, 5.0] and cfg.cpg.init_ranges[6] == [0.7, 0.7]
+    assert cfg.cpg.phase_offsets_rad == pytest.approx([0.0, 4.712389, 3.141593, 1.570796], abs=1e-6)
+    assert cfg.env.clip_observations is False and cfg.train.n_envs == 8
+    assert cfg.eval.model == "best" and cfg.train.save_best is True
+    assert load_config(["method=direct"]).method.action_mapping == "affine"  # the reproduced baseline
+
+
+@pytest.mark.parametrize("variant", ["default", "mapping_affine", "n_envs_32", "n_envs_1", "init_table", "phase_lead",
+                                     "residual_centred", "angular_code", "corridor_code", "obs_clip", "gaitlab_v1"])
+def test_every_ablation_row_composes_and_names_itself(variant):
+    cfg = load_config(["experiment=ablation_cpg", f"ablation={variant}", "method=cpg_mod"])
+    assert cfg.variant == variant and cfg.experiment_name == "ablation_cpg"
+    assert cfg.env.name == "plain" and cfg.train.total_timesteps == 1_000_000

@@ -42,7 +42,13 @@ def test_spaces_follow_table_4_1_without_vision(make_env, env_name, method):
     env = make_env(env_name, method)
     assert env.observation_space.shape == (OBS_DIMS[method],)
     assert env.action_space.shape == (ACT_DIMS[method],)
-    assert np.all(env.action_space.low == -1.0) and np.all(env.action_space.high == 1.0)
+    assert np.allclose(env.action_space.low, env.unwrapped.actions.low)
+    assert np.allclose(env.action_space.high, env.unwrapped.actions.high)
+    if method == "direct":  # affine: [-1, 1] rescaled onto Table 3.4's motor ranges
+        assert np.all(env.action_space.low == -1.0) and np.all(env.action_space.high == 1.0)
+    else:  # clip: Table 3.5's bounds, f as a fraction of cpg.freq_range
+        assert np.allclose(env.action_space.low[:7], [0, 0, 0, 0, 0.5, 0, 0.3])
+        assert np.allclose(env.action_space.high[:7], [1, 1, 0.5, 1, 0.95, 0.4, 0.7])
 
 
 def test_registered_ids_build_envs_by_method():
@@ -98,16 +104,29 @@ def test_same_seed_gives_identical_observations_for_500_steps(make_env, env_name
     assert all(np.array_equal(a, b) for a, b in zip(first, second))
 
 
-def test_reset_draws_random_cpg_parameters_within_table_3_5(make_env):
+def test_reset_draws_the_thesis_code_start_gait(make_env):
     env = make_env("plain", "cpg")
-    seen = []
-    for seed in range(20):
-        obs, info = env.reset(seed=seed)
-        params = info["cpg_params"]
-        seen.append(params)
-        assert 1.5 <= params[0] <= 4.0 and 0.5 <= params[4] <= 0.95 and 0.3 <= params[6] <= 0.7
-        assert np.allclose(obs[12:19], params, atol=1e-6)
-    assert np.ptp(np.array(seen)[:, 0]) > 1.0  # frequencies really vary
+    seen = np.array([env.reset(seed=seed)[1]["cpg_params"] for seed in range(200)])
+    low, high = seen.min(axis=0), seen.max(axis=0)
+    # f ~ U(1.5, 5), A_h ~ U(0.1, 0.5), A_st ~ U(0.01, 0.2), A_sw ~ U(0.3, 0.7), d ~ U(0.3, 0.7)
+    assert np.all(low[:5] >= [1.5, 0.1, 0.01, 0.3, 0.3]) and np.all(high[:5] <= [5.0, 0.5, 0.2, 0.7, 0.7])
+    assert np.all(low[:5] < [1.7, 0.13, 0.03, 0.33, 0.33]) and np.all(high[:5] > [4.8, 0.47, 0.18, 0.67, 0.67])
+    assert np.all(seen[:, 5] == 0.0) and np.all(seen[:, 6] == 0.7)  # o_h = 0, o_k = 0.7 fixed
+    obs, info = env.reset(seed=0)
+    assert np.allclose(obs[12:19], info["cpg_params"], atol=1e-6) and env.observation_space.contains(obs)
+
+
+def test_reset_draws_over_table_3_5_without_init_ranges(make_env):
+    from gaitlab.envs.locomotion import LocomotionEnv
+
+    env = LocomotionEnv(load_config(["method=cpg", "cpg.init_ranges=null"]))
+    try:
+        seen = np.array([env.reset(seed=seed)[1]["cpg_params"] for seed in range(100)])
+    finally:
+        env.close()
+    assert np.all(seen.min(axis=0) >= [1.5, 0, 0, 0, 0.5, 0, 0.3])
+    assert np.all(seen.max(axis=0) <= [4.0, 1.0, 0.5, 1.0, 0.95, 0.4, 0.7])
+    assert np.ptp(seen[:, 6]) > 0.3  # o_k varies too
 
 
 def test_info_carries_pose_terrain_and_cpg_state(make_env):

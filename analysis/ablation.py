@@ -1,0 +1,180 @@
+"""Ablation sweeps (``experiment=ablation_*``): one row per variant x method x evaluation.
+
+A row pools the seeds of one ``variant`` (conf/ablation/) of one method and names the config
+keys in which it differs from the ``default`` variant of that method, so a reader sees which
+switch the row tests. Training numbers come from ``train/progress.csv`` (SB3's mean reward and
+length of the last 100 training episodes), evaluation numbers from the run's trials.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Optional, Sequence
+
+import numpy as np
+
+from analysis import collect
+from analysis.collect import Run
+from gaitlab import runs
+
+REFERENCE_VARIANT = "default"
+
+
+@dataclass
+class AblationGroup:
+    """Seeds of one variant and method, evaluated one way."""
+
+    experiment: str
+    variant: str
+    method: str
+    policy: str
+    model: str
+    runs: list[Run]
+
+    @property
+    def label(self) -> str:
+        return f"{self.variant} / {collect.METHOD_LABELS.get(self.method, self.method)}"
+
+
+def ablation_groups(loaded: Sequence[Run]) -> dict[str, list[AblationGroup]]:
+    """Ablation runs grouped per experiment, then by (variant, method, policy, model)."""
+    buckets: dict[tuple[str, str, str, str, str], dict[int, Run]] = {}
+    for run in loaded:
+        if run.task != "train" or not collect.is_ablation(run):
+            continue
+        key = (str(run.get("experiment_name")), str(run.get("variant", "default")), str(run.get("method.name")),
+               run.policy, run.model)
+        buckets.setdefault(key, {})[run.seed] = run
+    order = {m: i for i, m in enumerate(collect.METHODS)}
+    grouped: dict[str, list[AblationGroup]] = {}
+    for key in sorted(buckets, key=lambda k: (k[0], k[1] != REFERENCE_VARIANT, k[1], order.get(k[2], 9), k[3], k[4])):
+        seeds = buckets[key]
+        grouped.setdefault(key[0], []).append(AblationGroup(*key, runs=[seeds[s] for s in sorted(seeds)]))
+    return grouped
+
+
+def training_config(run: Run) -> dict[str, Any]:
+    """The keys that shape training (evaluation and bookkeeping left out)."""
+    return collect.comparable_config(run, ("eval",))
+
+
+def differing_keys(group: AblationGroup, reference: Optional[AblationGroup]) -> str:
+    """``key=value`` for each training key where ``group`` differs from the reference variant."""
+    if reference is None or group.variant == reference.variant:
+        return ""
+    mine, theirs = training_config(group.runs[0]), training_config(reference.runs[0])
+    keys = sorted(k for k in set(mine) | set(theirs) if mine.get(k) != theirs.get(k))
+    return ", ".join(f"{k}={collect._format_value(mine.get(k))}" for k in keys)
+
+
+def _progress_numbers(run: Run) -> tuple[float, float, float]:
+    """(final ep_rew_mean, best ep_rew_mean, final ep_len_mean) of one run; NaNs without logs."""
+    if not runs.RunPaths(run.root).progress.exists():
+        return math.nan, math.nan, math.nan
+    progress = runs.load_progress(run.root)
+    if "rollout/ep_rew_mean" not in progress.columns or progress["rollout/ep_rew_mean"].dropna().empty:
+        return math.nan, math.nan, math.nan
+    rewards = progress["rollout/ep_rew_mean"].dropna()
+    lengths = progress["rollout/ep_len_mean"].dropna()
+    return float(rewards.iloc[-1]), float(rewards.max()), float(lengths.iloc[-1]) if len(lengths) else math.nan
+
+
+def ablation_row(group: AblationGroup, reference: Optional[AblationGroup], reward_threshold: float) -> dict[str, Any]:
+    """Training and evaluation numbers of one ablation row, pooled over its seeds."""
+    final_r, best_r, final_len = zip(*(_progress_numbers(run) for run in group.runs))
+    trials = [run.trials() for run in group.runs]
+    final_x = [float(t["final_x_m"].mean()) for t in trials]
+    drift = [float(t["final_y_m"].abs().mean()) for t in trials]
+    successes = sum(int(t["reached_goal"].astype(bool).sum()) for t in trials)
+    n_trials = sum(len(t) for t in trials)
+    s_low, s_high = collect.wilson_ci(successes, n_trials)
+    x_low, x_high = collect.bootstrap_ci(final_x)
+    crossings = [collect.first_reward_crossing(run, reward_threshold) for run in group.runs]
+    steps = sorted({run.timesteps for run in group.runs if run.timesteps is not None})
+    return {
+        "experiment": group.experiment, "variant": group.variant, "method": group.method,
+        "policy": group.policy, "model": group.model,
+        "differs_in": differing_keys(group, reference),
+        "seeds": ", ".join(str(run.seed) for run in group.runs), "n_seeds": len(group.runs),
+        "timesteps": ";".join(str(s) for s in steps),
+        "final_ep_rew_mean": collect.finite_mean(final_r), "best_ep_rew_mean": collect.finite_mean(best_r),
+        "final_ep_len_mean": collect.finite_mean(final_len),
+        "reward_threshold": reward_threshold,
+        "reward_seeds_reached": sum(c is not None for c in crossings),
+        "reward_timesteps": collect.finite_mean([float(c) for c in crossings if c is not None]),
+        "reward_per_seed": ";".join("never" if c is None else str(c) for c in crossings),
+        "mean_final_x_m": collect.finite_mean(final_x), "mean_final_x_m_ci_low": x_low, "mean_final_x_m_ci_high": x_high,
+        "mean_abs_final_y_m": collect.finite_mean(drift),
+        "successes": successes, "trials": n_trials,
+        "success_rate": successes / n_trials if n_trials else math.nan,
+        "success_rate_ci_low": s_low, "success_rate_ci_high": s_high,
+        "commits": ";".join(sorted({run.commit for run in group.runs})),
+        "runs": ";".join(run.name for run in group.runs),
+    }
+
+
+def _fmt(value: float, digits: int = 0) -> str:
+    return "N/A" if value is None or not math.isfinite(value) else f"{value:,.{digits}f}"
+
+
+def ablation_markdown(experiment: str, rows: list[dict[str, Any]]) -> str:
+    """Markdown of one ablation sweep."""
+    headers = ["Variant", "Method", "Differs from default in", "Eval policy", "Seeds", "Timesteps",
+               "Final / best ep_rew_mean", "Final ep_len_mean", "Steps to reward ≥ threshold (seeds)",
+               "Mean final pose [m] [95% CI]", "Mean lateral drift [m]", "Success rate [95% Wilson]"]
+    body = []
+    for r in rows:
+        reached = f"{_fmt(r['reward_timesteps'])} ({r['reward_seeds_reached']}/{r['n_seeds']})"
+        pose = _fmt(r["mean_final_x_m"], 2)
+        if r["n_seeds"] > 1 and math.isfinite(r["mean_final_x_m_ci_low"]):
+            pose += f" [{r['mean_final_x_m_ci_low']:.2f}, {r['mean_final_x_m_ci_high']:.2f}]"
+        success = (f"{100 * r['success_rate']:.0f}% ({r['successes']}/{r['trials']}) "
+                   f"[{100 * r['success_rate_ci_low']:.0f}%, {100 * r['success_rate_ci_high']:.0f}%]")
+        body.append([r["variant"], collect.METHOD_LABELS.get(r["method"], r["method"]), r["differs_in"] or "—",
+                     f"{r['policy']}, {r['model']} model", r["seeds"], r["timesteps"],
+                     f"{_fmt(r['final_ep_rew_mean'])} / {_fmt(r['best_ep_rew_mean'])}", _fmt(r["final_ep_len_mean"]),
+                     reached, pose, _fmt(r["mean_abs_final_y_m"], 2), success])
+    threshold = rows[0]["reward_threshold"] if rows else math.nan
+    lines = ["| " + " | ".join(headers) + " |", "|" + "---|" * len(headers)]
+    lines += ["| " + " | ".join(row) + " |" for row in body]
+    note = (f"One row per variant (conf/ablation/), method and evaluation policy; seeds pooled. ep_rew_mean is SB3's "
+            f"mean over the last 100 training episodes (final: at the end of training; best: the maximum over "
+            f"rollouts); steps to reward: first rollout whose ep_rew_mean reaches {threshold:,.0f}, mean over the seeds "
+            f"that reached it. Mean final pose: mean over seeds of each seed's mean over its trials (95 % percentile "
+            f"bootstrap over seeds); success pools the trials (95 % Wilson). Lateral drift: mean |final_y_m|.")
+    return "\n\n".join([f"### Ablation: {experiment}", "\n".join(lines), note])
+
+
+def build_ablation_tables(loaded: Sequence[Run], reward_threshold: float) -> list[tuple[str, str, list[dict[str, Any]]]]:
+    """(experiment, markdown, rows) for every ablation sweep among ``loaded``."""
+    tables = []
+    for experiment, groups in ablation_groups(loaded).items():
+        references = {(g.method, g.policy, g.model): g for g in groups if g.variant == REFERENCE_VARIANT}
+        rows = [ablation_row(g, references.get((g.method, g.policy, g.model)), reward_threshold) for g in groups]
+        tables.append((experiment, ablation_markdown(experiment, rows), rows))
+    return tables
+
+
+def learning_curves(group: AblationGroup) -> Optional[tuple[np.ndarray, np.ndarray]]:
+    """(timesteps grid, rewards per seed on it) where every seed of the group has data, or None."""
+    curves = []
+    for run in group.runs:
+        if not runs.RunPaths(run.root).progress.exists():
+            continue
+        progress = runs.load_progress(run.root)
+        if "rollout/ep_rew_mean" not in progress.columns:
+            continue
+        curve = progress[["time/total_timesteps", "rollout/ep_rew_mean"]].dropna().to_numpy(dtype=float)
+        if len(curve):
+            curves.append(curve)
+    if not curves:
+        return None
+    grid = np.unique(np.concatenate([c[:, 0] for c in curves]))
+    grid = grid[grid <= min(c[-1, 0] for c in curves)]
+    if len(grid) == 0:
+        return None
+    return grid, np.vstack([np.interp(grid, c[:, 0], c[:, 1]) for c in curves])
+
+
+__all__ = ["AblationGroup", "ablation_groups", "build_ablation_tables", "learning_curves"]

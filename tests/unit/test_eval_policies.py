@@ -1,0 +1,34 @@
+"""Evaluation policies: the expected clipped action (closed form) and the evaluation order."""
+
+import numpy as np
+import pytest
+
+from gaitlab.config import load_config
+from gaitlab.learn.evaluate import evaluation_policies, expected_clipped
+
+
+def test_expected_clipped_action_matches_monte_carlo():
+    rng = np.random.default_rng(0)
+    mean = np.array([0.0, 0.3, -2.0, 1.4, 0.5])
+    std = np.array([1.0, 0.1, 0.5, 2.0, 0.3])
+    low, high = np.array([0.0, 0.0, -1.0, 0.5, 0.5]), np.array([1.0, 0.5, 1.0, 0.95, 0.7])
+    samples = np.clip(mean + std * rng.standard_normal((400_000, 5)), low, high)
+    np.testing.assert_allclose(expected_clipped(mean, std, low, high), samples.mean(axis=0), atol=3e-3)
+
+
+def test_expected_clipped_action_of_an_untrained_policy_sits_above_the_low_corner():
+    # mean 0, std 1 on [0, 1]: half the mass clips to 0; E = P(X > 1) + phi(0) - phi(1)
+    value = expected_clipped(np.zeros(1), np.ones(1), np.zeros(1), np.ones(1))[0]
+    assert value == pytest.approx(0.1586553 + 0.3989423 - 0.2419707, abs=1e-6)
+
+
+def test_expected_clipped_action_tends_to_the_clipped_mean_as_std_vanishes():
+    mean = np.array([-0.5, 0.2, 3.0])
+    low, high = np.zeros(3), np.ones(3)
+    np.testing.assert_allclose(expected_clipped(mean, np.full(3, 1e-6), low, high), np.clip(mean, low, high), atol=1e-6)
+
+
+def test_main_policy_comes_first_and_extras_do_not_repeat_it():
+    assert evaluation_policies(load_config([])) == ["deterministic", "stochastic", "expected"]
+    cfg = load_config(["eval.deterministic=false", "eval.extra_policies=[stochastic,expected,expected]"])
+    assert evaluation_policies(cfg) == ["stochastic", "expected"]
