@@ -104,6 +104,10 @@ def run_task(cfg: Config) -> None:
         from gaitlab.vision.dataset import collect
 
         print(json.dumps(collect(cfg)))
+    elif cfg.task == "video":
+        from gaitlab.video import run_video
+
+        print(json.dumps(run_video(cfg)))
     elif cfg.task == "vae":  # vision (issue 4)
         from gaitlab.vision.train import train_vae
 

@@ -276,7 +276,7 @@ class BenchConfig:
     steps: int = 3000
     repeats: int = 3
     train_timesteps: int = 32768
-    train_settings: list[str] = field(default_factory=lambda: ["1/dummy/1", "8/dummy/1", "16/subproc/2", "32/subproc/2"])
+    train_settings: list[str] = field(default_factory=lambda: ["1/dummy/1", "8/dummy/1", "8/subproc/2", "16/subproc/2", "32/subproc/2"])
 
     def __post_init__(self) -> None:
         _require(self.steps > 0, "bench.steps", "must be positive")
@@ -392,6 +392,48 @@ class EvalConfig:
             _require(self.time_limit_s > 0, "eval.time_limit_s", "must be positive or null (env.eval_time_limit_s)")
 
 
+VIDEO_FORMATS = ("mp4", "gif")
+
+
+@dataclass
+class VideoConfig:
+    """``task=video``: one evaluation trial of a finished run, rendered headless to MP4 or GIF.
+
+    The trial is the evaluation's own (seed ``eval.seed_base + trial``, same policy and
+    model), so the video shows row ``trial`` of that policy's trials.csv. The chase camera
+    looks at the base from behind and to its right (``yaw_deg`` off the +x goal direction,
+    ``pitch_deg`` above the horizon); ``null`` ``out`` writes ``<run_dir>/video/``.
+    """
+
+    trial: int = 0
+    format: str = "mp4"
+    fps: int = 30
+    width_px: int = 640
+    height_px: int = 360
+    policy: str = "deterministic"
+    out: Optional[str] = None
+    max_seconds: Optional[float] = None
+    distance_m: float = 1.8
+    yaw_deg: float = 40.0
+    pitch_deg: float = 20.0
+    fov_deg: float = 60.0
+    overlay: bool = True
+    progress_bar: bool = True
+
+    def __post_init__(self) -> None:
+        _require(self.trial >= 0, "video.trial", "must be >= 0 (the evaluation's trial index)")
+        _require(self.format in VIDEO_FORMATS, "video.format", f"unknown format {self.format!r}; choose mp4 or gif")
+        _require(0 < self.fps <= 120, "video.fps", "must be in (0, 120]")
+        _require(self.width_px >= 64 and self.height_px >= 64, "video.width_px", "frames must be at least 64x64")
+        _require(self.width_px % 2 == 0 and self.height_px % 2 == 0, "video.width_px",
+                 "width and height must be even (H.264's 4:2:0 chroma)")
+        _require(self.policy in EVAL_POLICIES, "video.policy", f"unknown policy {self.policy!r}; choose from {EVAL_POLICIES}")
+        if self.max_seconds is not None:
+            _require(self.max_seconds > 0, "video.max_seconds", "must be positive or null (the evaluation time limit)")
+        _require(self.distance_m > 0, "video.distance_m", "must be positive")
+        _require(0 < self.fov_deg < 180, "video.fov_deg", "must be in (0, 180)")
+
+
 @dataclass
 class CameraConfig:
     """Head camera of DESIGN §4.12 (``env.camera``): mount, lens, image size."""
@@ -503,6 +545,7 @@ class Config:
     eval: EvalConfig = field(default_factory=EvalConfig)
     rollout: RolloutConfig = field(default_factory=RolloutConfig)
     bench: BenchConfig = field(default_factory=BenchConfig)
+    video: VideoConfig = field(default_factory=VideoConfig)
     experiment_name: str = "default"
     variant: str = "default"  # an ablation row's name (conf/ablation/); bookkeeping only
     run_dir: Optional[str] = None

@@ -51,6 +51,7 @@ class LocomotionEnv(gym.Env):
         cfg: Config,
         latent_source: Optional[LatentSource] = None,
         evaluation: bool = False,
+        render_robot: bool = False,
     ) -> None:
         self.cfg = cfg
         env_cfg = cfg.env
@@ -89,8 +90,8 @@ class LocomotionEnv(gym.Env):
         self._latent = np.zeros(env_cfg.latent_dim, dtype=np.float32)
 
         self.client = world.connect(cfg.sim)
-        # the env never draws its robot (no render modes; the head camera hides it)
-        self.robot = Laikago(self.client, cfg.sim, visuals=False)
+        # training envs never draw their robot (the head camera hides it); task=video does
+        self.robot = Laikago(self.client, cfg.sim, visuals=render_robot)
         self.segments: tuple[terrain.Segment, ...] = terrain.plain_floor()
         self._terrain_bodies: list[int] = []
         if env_cfg.name == "plain":

@@ -37,7 +37,7 @@ RESUMABLE_DIFFERENCES = (
     "train.total_timesteps", "ppo.total_timesteps", *EXECUTION_ONLY_KEYS,
 )
 RUN_FILES = ("config.yaml", "meta.json", "train", "tb", "checkpoints", "model.zip", "vecnormalize.pkl",
-             "best_model.zip", "best_vecnormalize.pkl", "eval", "done")
+             "best_model.zip", "best_vecnormalize.pkl", "eval", "video", "done")
 INFO_KEYWORDS = ("x_m", "reached_goal", "fell")
 # Scalars the training loop reads from step infos; the arrays stay in the worker processes.
 TRAINING_INFO_KEYS = (*INFO_KEYWORDS, "t_s", "y_m", "terrain", "sim_error")

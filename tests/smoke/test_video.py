@@ -1,0 +1,48 @@
+"""task=video: a playable MP4/GIF of one evaluation trial, decoded back frame by frame."""
+
+import json
+import subprocess
+import sys
+
+import imageio.v2 as imageio
+import numpy as np
+import pytest
+
+pytestmark = pytest.mark.slow
+
+TINY = ["ppo.n_steps=256", "ppo.batch_size=64", "ppo.n_epochs=1", "train.n_envs=2", "train.vec_env=dummy",
+        "train.total_timesteps=256", "train.progress_bar=false", "eval.episodes=1", "eval.time_limit_s=0.5",
+        "eval.extra_policies=[]", "env.time_limit_s=0.2"]
+
+
+def gaitlab(*args):
+    result = subprocess.run([sys.executable, "-m", "gaitlab", *args], capture_output=True, text=True, timeout=600)
+    assert result.returncode == 0, result.stderr
+    return result
+
+
+@pytest.fixture(scope="module")
+def trained_run(tmp_path_factory):
+    root = tmp_path_factory.mktemp("video") / "run"
+    gaitlab("method=direct", *TINY, f"run_dir={root}")  # direct: no random start gait, it stands 0.5 s
+    return root
+
+
+@pytest.mark.parametrize("fmt", ["mp4", "gif"])
+def test_video_task_writes_a_playable_file_with_the_expected_frames(trained_run, fmt, tmp_path):
+    out = tmp_path / f"clip.{fmt}"
+    result = gaitlab("task=video", f"run_dir={trained_run}", f"video.format={fmt}", "video.fps=10",
+                     "video.width_px=160", "video.height_px=96", "video.max_seconds=0.5", f"video.out={out}",
+                     "video.progress_bar=false")
+    summary = json.loads(result.stdout.strip().splitlines()[-1])
+    frames = [np.asarray(frame) for frame in imageio.get_reader(out)]
+    assert summary["frames"] == len(frames) == 6  # t = 0, 0.1, ..., 0.5 s
+    assert frames[0].shape[:2] == (96, 160)
+    assert frames[0][..., :3].std() > 5  # a rendered scene, not a blank frame
+    assert summary["video"] == str(out) and not summary["fell"]
+
+
+def test_video_of_a_directory_that_is_not_a_run_is_a_clear_error(tmp_path):
+    result = subprocess.run([sys.executable, "-m", "gaitlab", "task=video", f"run_dir={tmp_path}"],
+                            capture_output=True, text=True, timeout=120)
+    assert result.returncode == 2 and "not a gaitlab run" in result.stderr
