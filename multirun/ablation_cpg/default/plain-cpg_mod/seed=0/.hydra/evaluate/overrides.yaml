@@ -1,0 +1,4 @@
+- task=evaluate
+- run_dir='multirun/ablation_cpg/default/plain-cpg_mod/seed=0'
+- eval.episodes=20
+- eval.extra_policies=[stochastic,expected]
