@@ -9,6 +9,7 @@ defaults:
   - collect: default     # vision (issue 4): task=collect image dataset
   - _self_
   - experiment: null     # a thesis-table preset: experiment=table_4_3 | table_4_5 | table_4_7 | smoke
+  - policy: null         # a shipped policy (conf/policy/): task=evaluate|video policy=plain_cpg_mod
 
 task: train              # train (then evaluate) | evaluate | rollout | bench
 seed: 0

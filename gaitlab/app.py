@@ -52,37 +52,49 @@ def run_train(cfg: Config) -> dict[str, float]:
 
 
 def run_evaluate(cfg: Config) -> dict[str, float]:
-    """Re-evaluate an existing run with this command's ``eval.*`` settings."""
+    """Evaluate an existing run with this command's ``eval.*`` settings: the policies it lacks
+    (all of them with ``overwrite=true``), into the run directory or ``eval.out_dir``."""
     from gaitlab.learn.evaluate import evaluate, evaluation_policies, format_summary, load_run_config
     from gaitlab.runs import RunPaths, read_meta, update_meta
 
     root = resolve_run_dir(cfg)
     run_cfg = dataclasses.replace(load_run_config(root), eval=cfg.eval, run_dir=str(root))
-    paths = RunPaths(root)
+    out_root = Path(cfg.eval.out_dir) if cfg.eval.out_dir else None
+    summary_file = out_root / "evaluation.json" if out_root else None
+    if summary_file is not None:
+        recorded = json.loads(summary_file.read_text()) if summary_file.exists() else {}
+    else:
+        recorded = read_meta(root)
+    paths = RunPaths(out_root or root)
     policies = evaluation_policies(run_cfg)
-    previous = read_meta(root).get("evaluation") or {}
+    previous = recorded.get("evaluation") or {}
     held = previous.get("policy") or ("stochastic" if previous.get("deterministic") is False else "deterministic")
     if paths.trials.exists() and held != policies[0] and not cfg.overwrite:
         raise ConfigError(
-            f"run_dir: {root}/eval holds the {held} evaluation; add overwrite=true to replace it with the "
+            f"run_dir: {paths.root}/eval holds the {held} evaluation; add overwrite=true to replace it with the "
             f"{policies[0]} one, or keep it and list {policies[0]} in eval.extra_policies"
         )
     done = [p for i, p in enumerate(policies) if (paths.eval_dir(None if i == 0 else p) / "trials.csv").exists()]
     if done and not cfg.overwrite:
         if len(done) == len(policies):
             raise ConfigError(
-                f"run_dir: {root} already has the evaluations {', '.join(done)}; add overwrite=true to replace "
+                f"run_dir: {paths.root} already has the evaluations {', '.join(done)}; add overwrite=true to replace "
                 f"them, or name another policy in eval.extra_policies"
             )
         print(f"gaitlab: keeping the existing evaluations {', '.join(done)} (overwrite=true redoes them)")
-    skip = () if cfg.overwrite else tuple(done)
-    summaries = evaluate(run_cfg, root, skip=skip)
-    meta = read_meta(root)
-    merged = {**(meta.get("evaluations") or {}), **summaries}
+    summaries = evaluate(run_cfg, root, skip=() if cfg.overwrite else tuple(done), out_root=out_root)
+    merged = {**(recorded.get("evaluations") or {}), **summaries}
     main = merged.get(policies[0]) or next(iter(summaries.values()))
-    update_meta(root, evaluation=main, evaluations=merged)
+    if summary_file is not None:
+        summary_file.parent.mkdir(parents=True, exist_ok=True)
+        summary_file.write_text(json.dumps({"run_dir": str(root), "evaluation": main, "evaluations": merged},
+                                           indent=2, default=str) + "\n")
+    else:
+        update_meta(root, evaluation=main, evaluations=merged)
     for one in summaries.values():
         print(f"{run_cfg.env.name}-{run_cfg.method.name} seed={run_cfg.seed}: {format_summary(one)}")
+    if out_root is not None:
+        print(f"evaluation written to {out_root}")
     return main
 
 

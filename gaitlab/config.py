@@ -380,6 +380,9 @@ class EvalConfig:
     seed_base: int = 1_000_000
     time_limit_s: Optional[float] = None
     n_workers: int = 2
+    # task=evaluate: write eval*/ and evaluation.json here instead of into the run directory
+    # (the shipped policies of conf/policy/ do, so committed runs stay untouched)
+    out_dir: Optional[str] = None
 
     def __post_init__(self) -> None:
         _require(self.episodes > 0, "eval.episodes", f"must be positive, got {self.episodes}")

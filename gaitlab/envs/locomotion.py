@@ -99,6 +99,7 @@ class LocomotionEnv(gym.Env):
         self._motor_targets = np.zeros(8)
         self._step = 0
         self._x_prev = 0.0
+        self._episode_terms = [0.0, 0.0, 0.0]
 
     # -- gymnasium API -----------------------------------------------------------------
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict[str, Any]] = None):
@@ -122,6 +123,7 @@ class LocomotionEnv(gym.Env):
         start_z = SPAWN_HEIGHT_M + terrain.height_at(self.segments, 0.0)
         self.robot.reset((0.0, 0.0, start_z), self._motor_targets)
         self._step = 0
+        self._episode_terms = [0.0, 0.0, 0.0]
         state = self.robot.read()
         self._x_prev = float(state.position_m[0])
         self._refresh_latent(state)
@@ -176,6 +178,12 @@ class LocomotionEnv(gym.Env):
                 break
         info = self._info(state, fell=fell, reached_goal=reached_goal, sim_error=sim_error)
         info["reward_terms"] = {"progress": progress, "angular": angular, "penalty": penalty}
+        terms = self._episode_terms
+        terms[0] += progress
+        terms[1] += angular
+        terms[2] += penalty
+        if terminated or truncated:  # what the episode paid for, per term (logged by training)
+            info["episode_reward_terms"] = {"progress": terms[0], "angular": terms[1], "penalty": terms[2]}
         info["off_path"] = off_path
         info["moved_back"] = backward
         obs = self._observe(state) if not sim_error else self._obs.copy()

@@ -58,7 +58,8 @@ class AppendingCSVWriter(KVWriter):
 
 
 class EpisodeLog(BaseCallback):
-    """Appends one row per finished training episode to ``train/monitor.csv``."""
+    """Appends one row per finished training episode to ``train/monitor.csv`` and logs the
+    episode's reward terms (Eq 3.3: progress, angular, penalty) as ``reward_terms/*``."""
 
     def __init__(self, path: Path, elapsed_before_s: float = 0.0) -> None:
         super().__init__()
@@ -77,6 +78,10 @@ class EpisodeLog(BaseCallback):
 
     def _on_step(self) -> bool:
         for info in self.locals["infos"]:
+            terms = info.get("episode_reward_terms")
+            if terms is not None:  # tensorboard + progress.csv: mean per rollout of each term's episode sum
+                for name, value in terms.items():
+                    self.logger.record_mean(f"reward_terms/{name}", float(value))
             episode = info.get("episode")
             if episode is not None:
                 self._writer.writerow(

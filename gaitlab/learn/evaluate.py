@@ -251,14 +251,14 @@ def evaluation_policies(cfg: Config) -> list[str]:
     return [main] + [p for p in dict.fromkeys(cfg.eval.extra_policies) if p != main]
 
 
-def evaluate(cfg: Config, root: Path, skip: tuple[str, ...] = ()) -> dict[str, dict[str, Any]]:
+def evaluate(cfg: Config, root: Path, skip: tuple[str, ...] = (), out_root: Optional[Path] = None) -> dict[str, dict[str, Any]]:
     """Every policy of ``evaluation_policies`` but those in ``skip``; returns their summaries,
-    the main one first."""
+    the main one first. Files go to ``out_root`` (default: the run directory ``root``)."""
     env_cfg = cfg.env
     if cfg.eval.time_limit_s is not None:
         env_cfg = dataclasses.replace(env_cfg, eval_time_limit_s=cfg.eval.time_limit_s)
     run_cfg = dataclasses.replace(cfg, env=env_cfg)
-    paths = RunPaths(root)
+    paths = RunPaths(out_root or root)
     summaries = {}
     for index, policy in enumerate(evaluation_policies(cfg)):
         if policy in skip:

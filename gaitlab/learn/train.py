@@ -40,7 +40,7 @@ RUN_FILES = ("config.yaml", "meta.json", "train", "tb", "checkpoints", "model.zi
              "best_model.zip", "best_vecnormalize.pkl", "eval", "video", "done")
 INFO_KEYWORDS = ("x_m", "reached_goal", "fell")
 # Scalars the training loop reads from step infos; the arrays stay in the worker processes.
-TRAINING_INFO_KEYS = (*INFO_KEYWORDS, "t_s", "y_m", "terrain", "sim_error")
+TRAINING_INFO_KEYS = (*INFO_KEYWORDS, "t_s", "y_m", "terrain", "sim_error", "episode_reward_terms")
 
 
 def latent_source_for(cfg: Config):

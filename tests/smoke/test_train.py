@@ -57,6 +57,8 @@ def assert_run_contract(root: Path, total: int):
     assert set(trace["terrain"]) <= {"flat", "ramp"}
     progress = pd.read_csv(paths.progress)
     assert progress["time/total_timesteps"].tolist() == list(range(256, total + 1, 256))
+    # the reward terms each episode was paid (Eq 3.3), per rollout, for tensorboard
+    assert {"reward_terms/progress", "reward_terms/angular", "reward_terms/penalty"} <= set(progress.columns)
     # the best model by training reward, as the thesis code kept it, is what was evaluated
     assert paths.best_model.is_file() and paths.best_vecnormalize.is_file()
     best = meta["best_model"]

@@ -46,3 +46,23 @@ def test_video_of_a_directory_that_is_not_a_run_is_a_clear_error(tmp_path):
     result = subprocess.run([sys.executable, "-m", "gaitlab", "task=video", f"run_dir={tmp_path}"],
                             capture_output=True, text=True, timeout=120)
     assert result.returncode == 2 and "not a gaitlab run" in result.stderr
+
+
+@pytest.mark.parametrize("name", ["plain_cpg", "plain_cpg_mod"])
+def test_shipped_policies_resolve_and_evaluate_without_touching_their_run(name, tmp_path):
+    from pathlib import Path
+
+    import pandas as pd
+    import yaml
+
+    preset = yaml.safe_load((Path(__file__).parents[2] / "conf" / "policy" / f"{name}.yaml").read_text())
+    run = Path(__file__).parents[2] / preset["run_dir"]
+    meta_before = (run / "meta.json").read_bytes()
+    out = tmp_path / name
+    gaitlab("task=evaluate", f"policy={name}", "eval.episodes=1", "eval.time_limit_s=0.5",
+            f"eval.out_dir={out}", f"hydra.run.dir={out}")
+    for sub in ("eval", *(f"eval_{p}" for p in preset["eval"]["extra_policies"])):
+        assert len(pd.read_csv(out / sub / "trials.csv")) == 1
+    summary = json.loads((out / "evaluation.json").read_text())
+    assert summary["evaluation"]["model"] == "best" and summary["run_dir"].endswith(preset["run_dir"])
+    assert (run / "meta.json").read_bytes() == meta_before

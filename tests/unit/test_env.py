@@ -188,3 +188,25 @@ def test_time_limit_truncates_at_the_configured_steps(make_env):
 def test_evaluation_mode_allows_forty_seconds(make_env):
     assert make_env("plain", "cpg", evaluation=True).max_steps == 20000
     assert make_env("plain", "cpg").max_steps == 5000
+
+
+def test_last_step_reports_the_episode_sum_of_each_reward_term():
+    from gaitlab.envs.locomotion import LocomotionEnv
+
+    env = LocomotionEnv(load_config(["method=cpg", "env.time_limit_s=0.2"]))
+    try:
+        env.reset(seed=4)
+        sums, total, done, info = np.zeros(3), 0.0, False, {}
+        action = env.actions.hold_action(np.array([3.0, 0.2, 0.05, 0.3, 0.7, 0.0, 0.7]))
+        while not done:
+            _, reward, terminated, truncated, info = env.step(action)
+            done = terminated or truncated
+            assert ("episode_reward_terms" in info) == done
+            sums += [info["reward_terms"][k] for k in ("progress", "angular", "penalty")]
+            total += reward
+        episode = info["episode_reward_terms"]
+        np.testing.assert_allclose([episode["progress"], episode["angular"], episode["penalty"]], sums)
+        assert sum(episode.values()) == pytest.approx(total)
+        assert episode["penalty"] == pytest.approx(0.0)  # time limit reached: -1000 + 1000 * t / t_max
+    finally:
+        env.close()
