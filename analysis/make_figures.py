@@ -46,6 +46,11 @@ plt.rcParams.update({"font.size": 11, "axes.titlesize": 12, "axes.labelsize": 11
                      "figure.dpi": 110, "savefig.dpi": 110, "axes.grid": True, "grid.alpha": 0.3})
 
 
+REFERENCE = Path(__file__).resolve().parent / "reference" / "thesis_code_plain_curves.csv"
+# The thesis code's own training curves (analysis/reference/README.md says where they come from).
+THESIS_CODE_CURVES = pd.read_csv(REFERENCE) if REFERENCE.exists() else None
+
+
 class Skip(Exception):
     """A figure has no data; the message says which command produces it."""
 
@@ -430,6 +435,12 @@ def ablation_curves(loaded: Sequence[Run], path: Path) -> Path:
         ax.set_xlabel("timesteps")
         ax.xaxis.set_major_formatter(EngFormatter(sep=""))
         ax.legend(loc="upper left", fontsize=8)
+        reference = THESIS_CODE_CURVES[THESIS_CODE_CURVES["method"] == method] if THESIS_CODE_CURVES is not None else None
+        if reference is not None and len(reference):
+            shown = reference[reference["timesteps"] <= ax.get_xlim()[1]]
+            ax.plot(shown["timesteps"], shown["ep_rew_mean"], color="black", ls="--", lw=1.2,
+                    label="thesis code's run (1 env)")
+            ax.legend(loc="upper left", fontsize=8)
     axes[0][0].set_ylabel("mean training episode reward (last 100)")
     fig.suptitle("Ablation: training reward per variant (line: mean over seeds, band: min-max)", fontsize=12)
     return _save(fig, path)
