@@ -21,7 +21,7 @@ import pandas as pd
 from scipy import stats
 
 from gaitlab import runs
-from gaitlab.config import EXECUTION_ONLY_KEYS
+from gaitlab.config import EXECUTION_ONLY_KEYS, complete_saved_config
 
 REPO = Path(__file__).resolve().parent.parent
 DEFAULT_ROOTS = (REPO / "multirun",)
@@ -90,7 +90,7 @@ IGNORED_KEYS = (
     "eval.deterministic", "eval.extra_policies", "eval.n_workers", "eval.out_dir",
     "vae.out_dir", "vae.export_dir", "vae.progress_bar", "collect.progress_bar",
 )
-IGNORED_SECTIONS = {"train": ("rollout", "bench", "collect"), "vae": ()}
+IGNORED_SECTIONS = {"train": ("rollout", "bench", "collect", "video"), "vae": ()}
 
 
 @dataclass
@@ -213,6 +213,20 @@ def comparable_config(run: Run, ignore_sections: Sequence[str] = ()) -> dict[str
     return kept
 
 
+def completed_config(root: Path) -> dict[str, Any]:
+    """The run's config.yaml with keys added since it ran filled in (their old behaviour), so
+    runs of several code versions pool when they trained alike; as saved if that fails."""
+    raw = runs.read_config(root)
+    if not raw:
+        return raw
+    try:
+        return complete_saved_config(raw)
+    except Exception as error:  # a config from a schema that has since lost keys
+        print(f"analysis: {root}: config.yaml does not fit the current schema ({error}); read as saved",
+              file=sys.stderr)
+        return raw
+
+
 def load_runs(roots: Iterable[Path | str], evaluations: bool = True) -> list[Run]:
     """Every finished (``done``) run under ``roots``, each listed once; with ``evaluations``
     also one more :class:`Run` per extra evaluation (``eval_<policy>/``) of a run."""
@@ -223,7 +237,7 @@ def load_runs(roots: Iterable[Path | str], evaluations: bool = True) -> list[Run
             resolved = root.resolve()
             if resolved in found:
                 continue
-            run = Run(root=root, base=base, config=runs.read_config(root), meta=runs.read_meta(root))
+            run = Run(root=root, base=base, config=completed_config(root), meta=runs.read_meta(root))
             if not run.config:
                 print(f"analysis: skipping {root}: it has `done` but no config.yaml", file=sys.stderr)
                 continue

@@ -114,6 +114,10 @@ class RewardConfig:
     falling_pitch_rate_radps: float = 2.0
     penalty: str = "time"
     penalty_scale: float = 1000.0
+    # Extensions (thesis §5.2), off by default: a cost per joule of mechanical work
+    # (sum |tau * omega| dt over the 8 motors) and a cap on the velocity the progress term pays.
+    energy_weight: float = 0.0
+    v_max_mps: Optional[float] = None
 
     def __post_init__(self) -> None:
         _require(len(self.angular_weights) == 3, "env.reward.angular_weights", "expected [roll, pitch, yaw] weights")
@@ -124,6 +128,98 @@ class RewardConfig:
         )
         _require(self.falling_pitch_rate_radps > 0, "env.reward.falling_pitch_rate_radps", "must be positive")
         _require(self.penalty_scale >= 0, "env.reward.penalty_scale", "must be >= 0")
+        _require(self.energy_weight >= 0, "env.reward.energy_weight", "must be >= 0 (0: no energy term)")
+        if self.v_max_mps is not None:
+            _require(self.v_max_mps > 0, "env.reward.v_max_mps", "must be positive or null (no cap)")
+
+
+def _check_optional_range(key: str, pair: Optional[Sequence[float]], low: float = -math.inf) -> None:
+    if pair is not None:
+        _require(len(pair) == 2 and pair[0] <= pair[1], key, f"expected [low, high] with low <= high, got {list(pair)}")
+        _require(pair[0] >= low, key, f"values must be >= {low}, got {list(pair)}")
+
+
+@dataclass
+class NoiseConfig:
+    """Sensor noise on the observation (an extension, thesis §5.2; all 0 = off, the thesis).
+
+    Gaussian white noise on the IMU readings (roll, pitch; rates) and the joint angles, plus
+    a slowly drifting IMU bias (an Ornstein-Uhlenbeck process with stationary std
+    ``imu_bias_std_rad`` on angles and rates alike and correlation time ``imu_bias_tau_s``).
+    Only what the policy sees is noisy: rewards and terminations use the true state.
+    """
+
+    imu_angle_std_rad: float = 0.0
+    imu_rate_std_radps: float = 0.0
+    joint_angle_std_rad: float = 0.0
+    imu_bias_std_rad: float = 0.0
+    imu_bias_tau_s: float = 5.0
+
+    def __post_init__(self) -> None:
+        for key in ("imu_angle_std_rad", "imu_rate_std_radps", "joint_angle_std_rad", "imu_bias_std_rad"):
+            _require(getattr(self, key) >= 0, f"env.noise.{key}", "must be >= 0 (0 turns it off)")
+        _require(self.imu_bias_tau_s > 0, "env.noise.imu_bias_tau_s", "must be positive (seconds)")
+
+    @property
+    def active(self) -> bool:
+        return any(getattr(self, k) > 0 for k in ("imu_angle_std_rad", "imu_rate_std_radps", "joint_angle_std_rad",
+                                                    "imu_bias_std_rad"))
+
+
+@dataclass
+class RandomizeConfig:
+    """Per-episode domain randomisation (an extension; every range null = off, the thesis).
+
+    Each non-null ``[low, high]`` is drawn uniformly at reset from the episode's RNG:
+    ground (and path) lateral friction; a multiplier of the base link's mass; a payload box
+    of that mass fixed on the trunk at an offset uniform in +-``payload_offset_m`` (x, y);
+    a multiplier of the motors' max force (``sim.motor_max_force_nm``); POSITION_CONTROL's
+    position gain; an actuation latency in whole control steps; the slope's ramp pitch.
+    """
+
+    friction: Optional[list[float]] = None
+    base_mass_scale: Optional[list[float]] = None
+    payload_kg: Optional[list[float]] = None
+    payload_offset_m: float = 0.1
+    motor_strength_scale: Optional[list[float]] = None
+    position_gain: Optional[list[float]] = None
+    latency_steps: Optional[list[int]] = None
+    ramp_pitch_deg: Optional[list[float]] = None
+
+    def __post_init__(self) -> None:
+        _check_optional_range("env.randomize.friction", self.friction, low=0.0)
+        _check_optional_range("env.randomize.base_mass_scale", self.base_mass_scale, low=0.0)
+        _check_optional_range("env.randomize.payload_kg", self.payload_kg, low=0.0)
+        _require(self.payload_offset_m >= 0, "env.randomize.payload_offset_m", "must be >= 0")
+        _check_optional_range("env.randomize.motor_strength_scale", self.motor_strength_scale, low=0.0)
+        _check_optional_range("env.randomize.position_gain", self.position_gain, low=0.0)
+        _check_optional_range("env.randomize.latency_steps", self.latency_steps, low=0)
+        _check_optional_range("env.randomize.ramp_pitch_deg", self.ramp_pitch_deg, low=0.0)
+
+    @property
+    def active(self) -> bool:
+        return any(getattr(self, k) is not None for k in ("friction", "base_mass_scale", "payload_kg",
+                                                        "motor_strength_scale", "position_gain", "latency_steps",
+                                                        "ramp_pitch_deg"))
+
+
+@dataclass
+class PushConfig:
+    """A push during the episode (robustness evaluation; off when ``impulse_ns`` is 0).
+
+    An impulse of ``impulse_ns`` N·s on the base, spread over ``duration_s``, at a time
+    uniform in ``time_s``, horizontal at ``direction_deg`` from +x (null: uniform in 360°).
+    """
+
+    impulse_ns: float = 0.0
+    duration_s: float = 0.1
+    time_s: list[float] = field(default_factory=lambda: [2.0, 6.0])
+    direction_deg: Optional[float] = 90.0
+
+    def __post_init__(self) -> None:
+        _require(self.impulse_ns >= 0, "env.push.impulse_ns", "must be >= 0 (0: no push)")
+        _require(self.duration_s > 0, "env.push.duration_s", "must be positive")
+        _check_range("env.push.time_s", self.time_s, low=0.0)
 
 
 @dataclass
@@ -148,6 +244,9 @@ class EnvConfig:
     terrain: TerrainConfig = field(default_factory=TerrainConfig)
     reward: RewardConfig = field(default_factory=RewardConfig)
     camera: CameraConfig = field(default_factory=lambda: CameraConfig())  # vision (issue 4)
+    noise: NoiseConfig = field(default_factory=NoiseConfig)
+    randomize: RandomizeConfig = field(default_factory=RandomizeConfig)
+    push: PushConfig = field(default_factory=PushConfig)
 
     def __post_init__(self) -> None:
         _require(self.name in ENV_NAMES, "env.name", f"unknown env {self.name!r}; choose one of {ENV_NAMES}")
@@ -380,6 +479,13 @@ class EvalConfig:
     seed_base: int = 1_000_000
     time_limit_s: Optional[float] = None
     n_workers: int = 2
+    # Robustness evaluation: an active eval.noise / eval.randomize / eval.push replaces the run's
+    # env.* for the trials (e.g. eval.noise.imu_angle_std_rad=0.05); an inactive one keeps the
+    # run's, unless inherit_perturbations=false (then the trials run exactly as eval.* says).
+    noise: NoiseConfig = field(default_factory=NoiseConfig)
+    randomize: RandomizeConfig = field(default_factory=RandomizeConfig)
+    push: PushConfig = field(default_factory=PushConfig)
+    inherit_perturbations: bool = True
     # task=evaluate: write eval*/ and evaluation.json here instead of into the run directory
     # (the shipped policies of conf/policy/ do, so committed runs stay untouched)
     out_dir: Optional[str] = None
@@ -576,6 +682,36 @@ class Config:
             "cpg.gamma",
             f"must be <= sim.frequency_hz ({self.sim.frequency_hz}): gamma*dt > 1 overshoots (Eq 3.2)",
         )
+
+
+# Keys added after runs had been saved, whose default now differs from how those runs behaved:
+# a saved config.yaml without one of them gets the value it ran with (issue 10's switches).
+LEGACY_VALUES: dict[str, Any] = {
+    "method.action_mapping": "affine",
+    "method.residual_mapping": "centred",
+    "cpg.init_ranges": None,
+    "env.clip_observations": True,
+}
+
+
+def complete_saved_config(saved: dict[str, Any]) -> dict[str, Any]:
+    """A run's saved config with every key the current schema has: :data:`LEGACY_VALUES` for
+    keys that predate it, the schema defaults (which keep the old behaviour) for the rest."""
+    saved = OmegaConf.to_container(OmegaConf.create(saved), resolve=False) if not isinstance(saved, dict) else saved
+    patched = {**saved}
+    for dotted, value in LEGACY_VALUES.items():
+        node = patched
+        parts = dotted.split(".")
+        for part in parts[:-1]:
+            child = node.get(part)
+            if not isinstance(child, dict):
+                break
+            node[part] = child = dict(child)
+            node = child
+        else:
+            node.setdefault(parts[-1], value)
+    merged = OmegaConf.merge(OmegaConf.structured(Config), OmegaConf.create(patched))
+    return OmegaConf.to_container(merged, resolve=True)  # type: ignore[return-value]
 
 
 def register_configs() -> None:

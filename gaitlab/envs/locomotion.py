@@ -8,6 +8,7 @@ parameters and the master phase; then, with vision on, the latent vector (last e
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from typing import Any, Callable, Optional
 
@@ -18,8 +19,9 @@ from gymnasium import spaces
 from gaitlab import cpg
 from gaitlab.config import Config, ConfigError
 from gaitlab.envs.actions import make_action_model
+from gaitlab.envs.noise import ActuationDelay, SensorNoise, draw_randomization
 from gaitlab.envs.rewards import step_reward
-from gaitlab.sim import terrain, world
+from gaitlab.sim import disturbances, terrain, world
 from gaitlab.sim.robot import MOTOR_NAMES, SPAWN_HEIGHT_M, Laikago, RobotState
 
 # (client id, robot state) -> latent vector of size env.latent_dim
@@ -100,6 +102,15 @@ class LocomotionEnv(gym.Env):
         self._step = 0
         self._x_prev = 0.0
         self._episode_terms = [0.0, 0.0, 0.0]
+        self._energy_j = 0.0
+        # Extensions (off by default; then nothing below draws a random number)
+        self._noise = SensorNoise(env_cfg.noise, self.dt_s * self.action_repeat) if env_cfg.noise.active else None
+        self._randomize = env_cfg.randomize if env_cfg.randomize.active else None
+        self._payload = (disturbances.Payload(self.client, self.robot.body)
+                         if env_cfg.randomize.payload_kg is not None else None)
+        self._delay = ActuationDelay()
+        self._push = disturbances.Push(env_cfg.push) if env_cfg.push.impulse_ns > 0 else None
+        self.episode_physics: dict[str, float] = {}
 
     # -- gymnasium API -----------------------------------------------------------------
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict[str, Any]] = None):
@@ -108,9 +119,12 @@ class LocomotionEnv(gym.Env):
         options = options or {}
         env_cfg = self.cfg.env
         if env_cfg.name == "slope":
+            terrain_cfg = env_cfg.terrain
+            if self._randomize is not None and self._randomize.ramp_pitch_deg is not None:
+                terrain_cfg = dataclasses.replace(terrain_cfg, ramp_pitch_deg=list(self._randomize.ramp_pitch_deg))
             terrain.remove_bodies(self.client, self._terrain_bodies)
-            self.segments = terrain.slope_path(self.np_random, env_cfg.terrain)
-            self._terrain_bodies = terrain.build_slope(self.client, self.segments, env_cfg.terrain)
+            self.segments = terrain.slope_path(self.np_random, terrain_cfg)
+            self._terrain_bodies = terrain.build_slope(self.client, self.segments, terrain_cfg)
         params = None
         if self.uses_cpg:
             if "cpg_params" in options:
@@ -122,26 +136,35 @@ class LocomotionEnv(gym.Env):
         self._motor_targets[:] = self.actions.reset(params)
         start_z = SPAWN_HEIGHT_M + terrain.height_at(self.segments, 0.0)
         self.robot.reset((0.0, 0.0, start_z), self._motor_targets)
+        self._apply_episode_physics()
         self._step = 0
         self._episode_terms = [0.0, 0.0, 0.0]
+        self._energy_j = 0.0
         state = self.robot.read()
         self._x_prev = float(state.position_m[0])
         self._refresh_latent(state)
-        return self._observe(state), self._info(state, fell=False, reached_goal=False, sim_error=False)
+        info = self._info(state, fell=False, reached_goal=False, sim_error=False)
+        if self.episode_physics:
+            info["episode_physics"] = dict(self.episode_physics)
+        return self._observe(state), info
 
     def step(self, action: np.ndarray):
         """Hold ``action`` for ``control.action_repeat`` physics steps (1: the thesis's 500 Hz);
         rewards and reward terms are summed over them."""
         action = np.asarray(action, dtype=np.float64)
         env_cfg = self.cfg.env
-        reward = progress = angular = penalty = 0.0
+        reward = progress = angular = penalty = energy = 0.0
         for _ in range(self.action_repeat):
             self._motor_targets[:] = self.actions.targets(action)
-            self.robot.command(self._motor_targets)
+            self.robot.command(self._delay(self._motor_targets))
+            if self._push is not None:
+                self._push.apply(self.client, self.robot.body, self._step * self.dt_s)
             world.step(self.client)
             self._step += 1
             state = self.robot.read()
             x, y = float(state.position_m[0]), float(state.position_m[1])
+            power_w = float(np.abs(state.motor_torques_nm * state.motor_velocities_radps).sum())
+            self._energy_j += power_w * self.dt_s
 
             sim_error = not state.finite or state.speed_mps > env_cfg.max_base_speed_mps
             reached_goal = not sim_error and x >= env_cfg.goal_m
@@ -164,11 +187,13 @@ class LocomotionEnv(gym.Env):
                 t_max_s=self.time_limit_s,
                 x_m=x if not sim_error else self._x_prev,
                 goal_m=env_cfg.goal_m,
+                power_w=power_w if not sim_error else 0.0,
             )
             reward += terms[0]
             progress += terms[1]
             angular += terms[2]
             penalty += terms[3]
+            energy += terms[4]
             if sim_error:
                 break
             self._x_prev = x
@@ -177,13 +202,17 @@ class LocomotionEnv(gym.Env):
             if terminated or truncated:
                 break
         info = self._info(state, fell=fell, reached_goal=reached_goal, sim_error=sim_error)
-        info["reward_terms"] = {"progress": progress, "angular": angular, "penalty": penalty}
+        info["reward_terms"] = {"progress": progress, "angular": angular, "penalty": penalty, "energy": energy}
         terms = self._episode_terms
         terms[0] += progress
         terms[1] += angular
         terms[2] += penalty
         if terminated or truncated:  # what the episode paid for, per term (logged by training)
             info["episode_reward_terms"] = {"progress": terms[0], "angular": terms[1], "penalty": terms[2]}
+            if env_cfg.reward.energy_weight:
+                info["episode_reward_terms"]["energy"] = -env_cfg.reward.energy_weight * self._energy_j
+            if self.episode_physics:
+                info["episode_physics"] = dict(self.episode_physics)
         info["off_path"] = off_path
         info["moved_back"] = backward
         obs = self._observe(state) if not sim_error else self._obs.copy()
@@ -194,6 +223,28 @@ class LocomotionEnv(gym.Env):
         super().close()
 
     # -- helpers ---------------------------------------------------------------------------
+    def _apply_episode_physics(self) -> None:
+        """Draw this episode's randomised physics, latency and push (only those configured)."""
+        self.episode_physics = {}
+        if self._randomize is not None:
+            drawn = draw_randomization(self._randomize, self.np_random)
+            if "friction" in drawn:
+                disturbances.set_friction(self.client, self._terrain_bodies, drawn["friction"])
+            payload_kg = drawn.get("payload_kg", 0.0)
+            if "base_mass_scale" in drawn or self._payload is not None:
+                self.robot.set_base_mass(self.robot.base_mass_kg * drawn.get("base_mass_scale", 1.0), payload_kg)
+            if self._payload is not None:
+                self._payload.place(payload_kg, (drawn["payload_x_m"], drawn["payload_y_m"]))
+            if "motor_strength_scale" in drawn or "position_gain" in drawn:
+                self.robot.set_actuation(self.robot.max_force_nm * drawn.get("motor_strength_scale", 1.0),
+                                         drawn.get("position_gain"))
+            self._delay.reset(int(drawn.get("latency_steps", 0)), self._motor_targets)
+            self.episode_physics.update(drawn)
+        if self._push is not None:
+            self.episode_physics.update(self._push.reset(self.np_random))
+        if self._noise is not None:
+            self._noise.reset(np.random.default_rng(self.np_random.integers(2**63)))
+
     def _refresh_latent(self, state: RobotState) -> None:
         if self.latent_source is not None:
             self._latent[:] = self.latent_source(self.client, state)
@@ -210,6 +261,8 @@ class LocomotionEnv(gym.Env):
             end = 20
         if self.latent_source is not None:
             obs[end:] = self._latent
+        if self._noise is not None:
+            self._noise.corrupt(obs)
         if self.clip_observations:
             np.minimum(np.maximum(obs, self._obs_low, out=obs), self._obs_high, out=obs)  # Table 3.4 ranges
         return obs.copy()
@@ -229,6 +282,7 @@ class LocomotionEnv(gym.Env):
             "cpg_phase_rad": self.actions.cpg.phase_rad if self.uses_cpg else None,
             "motor_targets": self._motor_targets.copy(),
             "motor_angles": state.motor_angles_rad.copy(),
+            "energy_j": self._energy_j,
         }
 
 

@@ -27,7 +27,7 @@ from stable_baselines3.common.vec_env import VecNormalize
 from tqdm import tqdm
 
 from gaitlab import cpg
-from gaitlab.config import Config, ConfigError, to_config
+from gaitlab.config import Config, ConfigError, complete_saved_config, to_config
 from gaitlab.envs.locomotion import LocomotionEnv
 from gaitlab.runs import TRIAL_COLUMNS, RunPaths, read_meta, summarize_trials
 from gaitlab.sim.robot import MOTOR_NAMES
@@ -48,7 +48,8 @@ def load_run_config(root: Path) -> Config:
     path = RunPaths(root).config
     if not path.exists():
         raise ConfigError(f"run_dir: {root} is not a gaitlab run (no config.yaml); train one with task=train")
-    return to_config(OmegaConf.merge(OmegaConf.structured(Config), OmegaConf.load(path)))
+    saved = OmegaConf.to_container(OmegaConf.load(path), resolve=False)
+    return to_config(OmegaConf.merge(OmegaConf.structured(Config), complete_saved_config(saved)))
 
 
 def resolve_model_choice(root: Path, which: str) -> str:
@@ -112,9 +113,9 @@ def run_trial(env: LocomotionEnv, act: ActionFn, normalizer: VecNormalize, seed:
     """One evaluation episode; returns (trial row, trace as (numeric array, terrain list))."""
     torch.manual_seed(seed)
     obs, info = env.reset(seed=seed)
-    mass_kg = env.robot.total_mass_kg
-    dt = env.dt_s
-    total_reward = energy_j = 0.0
+    mass_kg = env.robot.total_mass_kg  # after reset: includes a randomised payload
+    physics = dict(info.get("episode_physics") or {})
+    total_reward = 0.0
     numeric: list[list[float]] = []
     terrain: list[str] = []
     nan7 = [math.nan] * 7
@@ -124,8 +125,6 @@ def run_trial(env: LocomotionEnv, act: ActionFn, normalizer: VecNormalize, seed:
         action = act(normalizer.normalize_obs(obs))
         obs, reward, terminated, truncated, info = env.step(action)
         total_reward += reward
-        state = env.robot.state
-        energy_j += float(np.abs(state.motor_torques_nm * state.motor_velocities_radps).sum()) * dt
         params = info["cpg_params"].tolist() if info["cpg_params"] is not None else nan7
         phase = info["cpg_phase_rad"] if info["cpg_phase_rad"] is not None else math.nan
         numeric.append([round(info["t_s"], 4), info["x_m"], *params, phase,
@@ -134,6 +133,7 @@ def run_trial(env: LocomotionEnv, act: ActionFn, normalizer: VecNormalize, seed:
         if info["reached_goal"]:
             goal_time = info["t_s"]
     distance = info["x_m"]
+    energy_j = float(info["energy_j"])  # sum over physics steps of |tau * omega| dt (the env's own count)
     row = {
         "trial": None,
         "seed": seed,
@@ -146,6 +146,9 @@ def run_trial(env: LocomotionEnv, act: ActionFn, normalizer: VecNormalize, seed:
         "return": round(total_reward, 3),
         "cost_of_transport": round(energy_j / (mass_kg * GRAVITY_MPS2 * distance), 4) if distance > 0.1 else math.nan,
     }
+    if physics:  # randomised physics or a push: what this trial drew, as extra columns
+        row["energy_j"] = round(energy_j, 3)
+        row.update({f"drawn_{key}": value for key, value in physics.items()})
     return row, (np.array(numeric, dtype=np.float64), terrain)
 
 
@@ -230,7 +233,8 @@ def evaluate_policy(cfg: Config, root: Path, policy: str, out_dir: Path) -> dict
     keys = [(int(r["reached_goal"]), -r["duration_s"] if r["reached_goal"] else r["duration_s"]) for r in rows]
     best = max(range(len(rows)), key=lambda i: (keys[i], -i))  # first fastest success, else first longest
     out_dir.mkdir(parents=True, exist_ok=True)
-    trials = pd.DataFrame(rows, columns=list(TRIAL_COLUMNS))
+    extra = [key for key in rows[0] if key not in TRIAL_COLUMNS]
+    trials = pd.DataFrame(rows, columns=[*TRIAL_COLUMNS, *extra])
     trials.to_csv(out_dir / "trials.csv", index=False)
     _trace_frame(results[best][1]).to_csv(out_dir / "trace.csv", index=False, float_format="%.6g")
     summary: dict[str, Any] = summarize_trials(trials)
@@ -245,6 +249,20 @@ def evaluate_policy(cfg: Config, root: Path, policy: str, out_dir: Path) -> dict
     return summary
 
 
+def evaluation_env(cfg: Config):
+    """The env config trials run in: the run's, with ``eval.time_limit_s`` and the robustness
+    settings ``eval.noise`` / ``eval.randomize`` / ``eval.push`` in place of the training ones."""
+    env_cfg = cfg.env
+    if cfg.eval.time_limit_s is not None:
+        env_cfg = dataclasses.replace(env_cfg, eval_time_limit_s=cfg.eval.time_limit_s)
+    for key in ("noise", "randomize", "push"):
+        override = getattr(cfg.eval, key)
+        active = override.impulse_ns > 0 if key == "push" else override.active
+        if active or not cfg.eval.inherit_perturbations:
+            env_cfg = dataclasses.replace(env_cfg, **{key: override})
+    return env_cfg
+
+
 def evaluation_policies(cfg: Config) -> list[str]:
     """The main policy (``eval.deterministic``) first, then the extra ones, without repeats."""
     main = "deterministic" if cfg.eval.deterministic else "stochastic"
@@ -254,10 +272,7 @@ def evaluation_policies(cfg: Config) -> list[str]:
 def evaluate(cfg: Config, root: Path, skip: tuple[str, ...] = (), out_root: Optional[Path] = None) -> dict[str, dict[str, Any]]:
     """Every policy of ``evaluation_policies`` but those in ``skip``; returns their summaries,
     the main one first. Files go to ``out_root`` (default: the run directory ``root``)."""
-    env_cfg = cfg.env
-    if cfg.eval.time_limit_s is not None:
-        env_cfg = dataclasses.replace(env_cfg, eval_time_limit_s=cfg.eval.time_limit_s)
-    run_cfg = dataclasses.replace(cfg, env=env_cfg)
+    run_cfg = dataclasses.replace(cfg, env=evaluation_env(cfg))
     paths = RunPaths(out_root or root)
     summaries = {}
     for index, policy in enumerate(evaluation_policies(cfg)):

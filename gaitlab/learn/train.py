@@ -83,9 +83,10 @@ def _flatten(cfg: Config) -> dict[str, object]:
 
 def config_differences(saved_yaml: str, cfg: Config) -> list[str]:
     """Keys (outside RESUMABLE_DIFFERENCES) whose values differ between a saved and a new config."""
-    from gaitlab.config import to_config
+    from gaitlab.config import complete_saved_config, to_config
 
-    saved = to_config(OmegaConf.merge(OmegaConf.structured(Config), OmegaConf.create(saved_yaml)))
+    completed = complete_saved_config(OmegaConf.to_container(OmegaConf.create(saved_yaml), resolve=False))
+    saved = to_config(OmegaConf.merge(OmegaConf.structured(Config), completed))
     old, new = _flatten(saved), _flatten(cfg)
     differing = []
     for key in sorted(set(old) | set(new)):

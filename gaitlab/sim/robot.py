@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Optional
 
 import numpy as np
 import pybullet as p
@@ -68,7 +69,9 @@ class Laikago:
             physicsClientId=client,
         )
         self._joints = list(ABDUCTION_JOINTS + MOTOR_JOINTS)
+        self.max_force_nm = cfg.motor_max_force_nm
         self._forces = [cfg.motor_max_force_nm] * len(self._joints)
+        self._position_gains: Optional[list[float]] = None  # None: pybullet's default gain
         self._targets = [0.0] * len(self._joints)  # abduction targets stay 0
         self._motor_joints = list(MOTOR_JOINTS)
         self.state = RobotState()
@@ -76,6 +79,18 @@ class Laikago:
             p.getDynamicsInfo(self.body, link, physicsClientId=client)[0]
             for link in range(-1, p.getNumJoints(self.body, physicsClientId=client))
         )
+        self.urdf_mass_kg = self.total_mass_kg
+        self.base_mass_kg = p.getDynamicsInfo(self.body, -1, physicsClientId=client)[0]
+
+    def set_actuation(self, max_force_nm: float, position_gain: Optional[float]) -> None:
+        """Motor torque limit (N·m) and POSITION_CONTROL position gain (None: pybullet's default)."""
+        self._forces = [float(max_force_nm)] * len(self._joints)
+        self._position_gains = None if position_gain is None else [float(position_gain)] * len(self._joints)
+
+    def set_base_mass(self, mass_kg: float, extra_kg: float = 0.0) -> None:
+        """Base link mass (kg); ``total_mass_kg`` also counts ``extra_kg`` carried (a payload)."""
+        p.changeDynamics(self.body, -1, mass=float(mass_kg), physicsClientId=self.client)
+        self.total_mass_kg = self.urdf_mass_kg - self.base_mass_kg + float(mass_kg) + float(extra_kg)
 
     def reset(self, base_position_m: tuple[float, float, float], motor_angles_rad: np.ndarray) -> None:
         """Place the base (upright, facing +x, at rest) and set the 8 motor angles."""
@@ -93,14 +108,20 @@ class Laikago:
         """Send position targets (URDF space, rad) to the 8 motors; abduction held at 0."""
         targets = self._targets
         targets[4:] = motor_targets_rad.tolist()
-        p.setJointMotorControlArray(
-            self.body,
-            self._joints,
-            p.POSITION_CONTROL,
-            targetPositions=targets,
-            forces=self._forces,
-            physicsClientId=self.client,
-        )
+        if self._position_gains is None:
+            p.setJointMotorControlArray(
+                self.body,
+                self._joints,
+                p.POSITION_CONTROL,
+                targetPositions=targets,
+                forces=self._forces,
+                physicsClientId=self.client,
+            )
+        else:
+            p.setJointMotorControlArray(
+                self.body, self._joints, p.POSITION_CONTROL, targetPositions=targets, forces=self._forces,
+                positionGains=self._position_gains, physicsClientId=self.client,
+            )
 
     def read(self) -> RobotState:
         """Read base pose, body-frame rates and motor angles into :attr:`state`."""

@@ -55,18 +55,18 @@ def _reward(cfg, **overrides):
 
 
 def test_step_reward_while_running_is_progress_minus_angular_rates():
-    total, progress, angular, penalty = _reward(RewardConfig())
+    total, progress, angular, penalty, _ = _reward(RewardConfig())
     assert progress == pytest.approx(5.0) and angular == pytest.approx(-0.3) and penalty == 0.0
     assert total == pytest.approx(4.7)
 
 
 def test_step_reward_drops_progress_when_pitch_rate_signals_a_fall():
-    total, progress, _, _ = _reward(RewardConfig(), body_rate_radps=(0.0, 3.0, 0.0))
+    total, progress, _, _, _ = _reward(RewardConfig(), body_rate_radps=(0.0, 3.0, 0.0))
     assert progress == 0.0 and total == pytest.approx(-3.0)
 
 
 def test_step_reward_on_failure_is_only_the_penalty():
-    total, progress, angular, penalty = _reward(RewardConfig(), done=True, t_s=4.0)
+    total, progress, angular, penalty, _ = _reward(RewardConfig(), done=True, t_s=4.0)
     assert (progress, angular) == (0.0, 0.0)
     assert total == penalty == pytest.approx(-600.0)
     total, *_ = _reward(RewardConfig(penalty="distance"), done=True, x_m=2.5)
@@ -74,10 +74,24 @@ def test_step_reward_on_failure_is_only_the_penalty():
 
 
 def test_reaching_the_goal_gives_zero_and_no_bonus():
-    assert _reward(RewardConfig(), done=True, reached_goal=True, x_m=10.0) == (0.0, 0.0, 0.0, 0.0)
+    assert _reward(RewardConfig(), done=True, reached_goal=True, x_m=10.0) == (0.0, 0.0, 0.0, 0.0, 0.0)
 
 
 def test_fall_is_worth_little_progress_at_500_hz():
     # DESIGN §5: 1 m/s for one step pays 10; a -1000 fall equals 100 steps = 0.2 s at 1 m/s.
     per_step = rewards.progress_reward(1.0 * DT, DT, 10.0, falling=False)
     assert math.isclose(1000.0 / per_step * DT * 1.0, 0.2)
+
+
+def test_velocity_cap_limits_what_progress_pays():
+    cfg = RewardConfig(v_max_mps=0.8)
+    assert rewards.progress_reward(0.004, DT, 10.0, False, cfg.v_max_mps) == pytest.approx(8.0)  # 2 m/s -> 0.8
+    assert rewards.progress_reward(0.001, DT, 10.0, False, cfg.v_max_mps) == pytest.approx(5.0)  # below the cap
+    assert rewards.progress_reward(-0.002, DT, 10.0, False, cfg.v_max_mps) == pytest.approx(-10.0)  # backward unchanged
+
+
+def test_energy_term_charges_each_joule_of_mechanical_work():
+    # 8 motors, 30 W in all for one 2 ms step = 0.06 J; weight 2 per J -> -0.12
+    total, progress, angular, _, energy = _reward(RewardConfig(energy_weight=2.0), power_w=30.0)
+    assert energy == pytest.approx(-0.12) and total == pytest.approx(progress + angular - 0.12)
+    assert _reward(RewardConfig(), power_w=30.0)[4] == 0.0  # off by default: the thesis reward
