@@ -219,7 +219,7 @@ class PushConfig:
     def __post_init__(self) -> None:
         _require(self.impulse_ns >= 0, "env.push.impulse_ns", "must be >= 0 (0: no push)")
         _require(self.duration_s > 0, "env.push.duration_s", "must be positive")
-        _check_range("env.push.time_s", self.time_s, low=0.0)
+        _check_optional_range("env.push.time_s", self.time_s, low=0.0)  # [t, t]: a fixed time
 
 
 @dataclass
