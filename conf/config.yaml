@@ -5,6 +5,7 @@ defaults:
   - env: plain
   - method: cpg
   - ppo: ${env}          # Table 4.2 on plain, Table 4.4 on slope
+  - algo: ppo            # ppo (the thesis) | sac | td3 (extensions, conf/algo/)
   - vae: default         # vision (issue 4): Table 3.1 VAE, Table 3.2 hyperparameters
   - collect: default     # vision (issue 4): task=collect image dataset
   - _self_

@@ -22,6 +22,7 @@ TASKS = ("train", "evaluate", "rollout", "bench", "collect", "vae", "video")
 PENALTIES = ("time", "distance")
 ACTIVATIONS = ("tanh", "relu", "elu", "leaky_relu")
 VEC_ENVS = ("dummy", "subproc")
+ALGOS = ("ppo", "sac", "td3")
 ACTION_MAPPINGS = ("clip", "affine")
 RESIDUAL_MAPPINGS = ("code", "centred")
 EVAL_POLICIES = ("deterministic", "stochastic", "expected")
@@ -431,6 +432,56 @@ class PPOConfig:
 
 
 @dataclass
+class AlgoConfig:
+    """The learning algorithm (``algo=ppo|sac|td3``, conf/algo/). PPO takes its
+    hyperparameters from the ``ppo`` group (Tables 4.2/4.4/4.6); SAC and TD3 (an extension,
+    thesis §4.2) from the off-policy keys below, whose sources conf/algo/*.yaml give.
+
+    ``train_freq`` counts vector-env steps (each is ``train.n_envs`` transitions) and
+    ``gradient_steps`` updates per training phase; ``gamma`` is the discount.
+    """
+
+    name: str = "ppo"
+    learning_rate: float = 7.3e-4
+    buffer_size: int = 300_000
+    batch_size: int = 256
+    learning_starts: int = 10_000
+    tau: float = 0.02
+    gamma: float = 0.99
+    train_freq: int = 8
+    gradient_steps: int = 64
+    net_arch: list[int] = field(default_factory=lambda: [400, 300])
+    ent_coef: str = "auto"
+    use_sde: bool = True
+    log_std_init: float = -3.0
+    action_noise_std: float = 0.1
+    policy_delay: int = 2
+    target_policy_noise: float = 0.2
+    target_noise_clip: float = 0.5
+
+    def __post_init__(self) -> None:
+        _require(self.name in ALGOS, "algo.name", f"unknown algorithm {self.name!r}; choose one of {ALGOS} (algo=ppo|sac|td3)")
+        _require(self.learning_rate > 0, "algo.learning_rate", "must be positive")
+        _require(self.buffer_size > 0, "algo.buffer_size", "must be positive")
+        _require(0 < self.batch_size <= self.buffer_size, "algo.batch_size", "must be in (0, algo.buffer_size]")
+        _require(self.learning_starts >= 0, "algo.learning_starts", "must be >= 0")
+        _require(0 < self.tau <= 1, "algo.tau", "must be in (0, 1]")
+        _require(0 < self.gamma <= 1, "algo.gamma", "the discount factor must be in (0, 1]")
+        _require(self.train_freq > 0, "algo.train_freq", "must be positive (vector-env steps)")
+        _require(self.gradient_steps != 0 and self.gradient_steps >= -1, "algo.gradient_steps",
+                 "must be positive, or -1 (as many as transitions collected)")
+        _require(len(self.net_arch) > 0 and min(self.net_arch) > 0, "algo.net_arch", "needs positive layer sizes")
+        _require(self.ent_coef == "auto" or self.ent_coef.replace(".", "", 1).isdigit() or self.ent_coef.startswith("auto_"),
+                 "algo.ent_coef", f"must be auto, auto_<init> or a number, got {self.ent_coef!r}")
+        _require(self.action_noise_std >= 0, "algo.action_noise_std", "must be >= 0")
+        _require(self.policy_delay > 0, "algo.policy_delay", "must be positive")
+
+    @property
+    def off_policy(self) -> bool:
+        return self.name != "ppo"
+
+
+@dataclass
 class TrainConfig:
     """How a run is executed: budget, vectorisation, checkpoints."""
 
@@ -650,6 +701,7 @@ class Config:
     sim: SimConfig = field(default_factory=SimConfig)
     control: ControlConfig = field(default_factory=ControlConfig)
     ppo: PPOConfig = field(default_factory=PPOConfig)
+    algo: AlgoConfig = field(default_factory=AlgoConfig)
     train: TrainConfig = field(default_factory=TrainConfig)
     eval: EvalConfig = field(default_factory=EvalConfig)
     rollout: RolloutConfig = field(default_factory=RolloutConfig)
@@ -668,7 +720,7 @@ class Config:
         _require(self.seed >= 0, "seed", "must be a non-negative integer")
         rollout = self.ppo.n_steps
         _require(
-            rollout % self.train.n_envs == 0,
+            self.algo.off_policy or rollout % self.train.n_envs == 0,
             "train.n_envs",
             f"must divide the rollout ppo.n_steps={rollout} (each env collects n_steps/n_envs)",
         )

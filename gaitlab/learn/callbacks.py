@@ -109,11 +109,12 @@ class RolloutCheckpoint(BaseCallback):
     """Saves model + VecNormalize every ``every`` timesteps, at rollout boundaries, and
     stops training cleanly (returning False) once a stop signal was received."""
 
-    def __init__(self, paths: RunPaths, every: int, keep: int = 2) -> None:
+    def __init__(self, paths: RunPaths, every: int, keep: int = 2, save_replay_buffer: bool = False) -> None:
         super().__init__()
         self.paths = paths
         self.every = every
         self.keep = keep
+        self.save_replay_buffer = save_replay_buffer
         self.boundary = 0
         self._last_saved: Optional[int] = None
         self.stop_signal: Optional[int] = None
@@ -139,6 +140,10 @@ class RolloutCheckpoint(BaseCallback):
         assert isinstance(vecnorm, VecNormalize)
         vecnorm.save(str(vecnorm_path.with_suffix(".tmp")))
         vecnorm_path.with_suffix(".tmp").replace(vecnorm_path)
+        if self.save_replay_buffer:  # off-policy learners resume with their replay buffer
+            buffer = replay_buffer_path(model_path)
+            self.model.save_replay_buffer(str(buffer.with_suffix(".tmp.pkl")))
+            buffer.with_suffix(".tmp.pkl").replace(buffer)
         self.model.save(str(model_path.with_suffix(".tmp.zip")))
         model_path.with_suffix(".tmp.zip").replace(model_path)
         self._last_saved = self.boundary
@@ -150,8 +155,14 @@ class RolloutCheckpoint(BaseCallback):
             int(p.name.split("_")[1]) for p in self.paths.checkpoints.glob("model_*_steps.zip")
         )
         for old in steps[: -self.keep]:
-            for path in self.paths.checkpoint(old):
+            model_path, vecnorm_path = self.paths.checkpoint(old)
+            for path in (model_path, vecnorm_path, replay_buffer_path(model_path)):
                 path.unlink(missing_ok=True)
+
+
+def replay_buffer_path(model_path: Path) -> Path:
+    """Where an off-policy checkpoint keeps its replay buffer, beside ``model_<steps>_steps.zip``."""
+    return model_path.with_name(model_path.name.replace("model_", "replay_buffer_").replace(".zip", ".pkl"))
 
 
 class BestModel(BaseCallback):
@@ -162,18 +173,23 @@ class BestModel(BaseCallback):
     ``best_model.zip`` and ``best_vecnormalize.pkl`` and records itself in meta.json.
     """
 
-    def __init__(self, paths: RunPaths, best_reward: Optional[float] = None) -> None:
+    def __init__(self, paths: RunPaths, best_reward: Optional[float] = None, check_every: int = 1) -> None:
         super().__init__()
         self.paths = paths
         self.best_reward = -math.inf if best_reward is None else float(best_reward)
+        self.check_every = check_every  # timesteps; PPO: its rollout, so every rollout
+        self._next_check = 0
 
     def _on_step(self) -> bool:
         return True
 
     def _on_rollout_end(self) -> None:
+        if self.num_timesteps < self._next_check:  # off-policy rollouts are a few steps long
+            return
         buffer = self.model.ep_info_buffer
         if not buffer:
             return
+        self._next_check = self.num_timesteps + self.check_every
         mean_reward = float(sum(episode["r"] for episode in buffer) / len(buffer))
         if mean_reward <= self.best_reward:
             return

@@ -22,13 +22,13 @@ import pandas as pd
 import torch
 from omegaconf import OmegaConf
 from scipy.special import ndtr
-from stable_baselines3 import PPO
 from stable_baselines3.common.vec_env import VecNormalize
 from tqdm import tqdm
 
 from gaitlab import cpg
 from gaitlab.config import Config, ConfigError, complete_saved_config, to_config
 from gaitlab.envs.locomotion import LocomotionEnv
+from gaitlab.learn.algorithms import Model, algorithm_class
 from gaitlab.runs import TRIAL_COLUMNS, RunPaths, read_meta, summarize_trials
 from gaitlab.sim.robot import MOTOR_NAMES
 
@@ -61,9 +61,10 @@ def resolve_model_choice(root: Path, which: str) -> str:
     return which
 
 
-def load_policy(root: Path, which: str = "final") -> tuple[PPO, VecNormalize]:
+def load_policy(root: Path, which: str = "final") -> tuple[Model, VecNormalize]:
     """The ``best`` or ``final`` policy of a trained run and its observation normaliser."""
     paths = RunPaths(root)
+    algorithm = algorithm_class(load_run_config(root).algo.name)
     model_path, vecnorm_path = paths.policy_files(which)
     for path in (model_path, vecnorm_path):
         if not path.exists():
@@ -72,7 +73,7 @@ def load_policy(root: Path, which: str = "final") -> tuple[PPO, VecNormalize]:
                 f"(rerun its training command to resume it)"
             )
     try:
-        model = PPO.load(str(model_path), device="cpu")
+        model = algorithm.load(str(model_path), device="cpu")
         with vecnorm_path.open("rb") as handle:  # only from run dirs the user names (DESIGN §4.15)
             normalizer = pickle.load(handle)
     except Exception as error:
@@ -92,7 +93,7 @@ def expected_clipped(mean: np.ndarray, std: np.ndarray, low: np.ndarray, high: n
     return low * cdf_a + high * (1.0 - cdf_b) + mean * (cdf_b - cdf_a) + std * (pdf_a - pdf_b)
 
 
-def action_fn(model: PPO, policy: str) -> ActionFn:
+def action_fn(model: Model, policy: str) -> ActionFn:
     """Normalised observation -> action under ``policy`` (deterministic | stochastic | expected)."""
     if policy in ("deterministic", "stochastic"):
         deterministic = policy == "deterministic"
@@ -263,10 +264,24 @@ def evaluation_env(cfg: Config):
     return env_cfg
 
 
+# Policies each algorithm can be evaluated with: ``expected`` needs PPO's clipped Gaussian
+# (SAC squashes its Gaussian with tanh), and TD3's actor has no noise of its own to sample.
+ALGORITHM_POLICIES = {"ppo": ("deterministic", "stochastic", "expected"), "sac": ("deterministic", "stochastic"),
+                      "td3": ("deterministic",)}
+
+
 def evaluation_policies(cfg: Config) -> list[str]:
-    """The main policy (``eval.deterministic``) first, then the extra ones, without repeats."""
+    """The main policy (``eval.deterministic``) first, then the extra ones, without repeats
+    and without those the algorithm has no meaning for (said once)."""
     main = "deterministic" if cfg.eval.deterministic else "stochastic"
-    return [main] + [p for p in dict.fromkeys(cfg.eval.extra_policies) if p != main]
+    wanted = [main] + [p for p in dict.fromkeys(cfg.eval.extra_policies) if p != main]
+    allowed = ALGORITHM_POLICIES[cfg.algo.name]
+    if main not in allowed:
+        raise ConfigError(f"eval.deterministic: {cfg.algo.name} has no stochastic policy; use eval.deterministic=true")
+    dropped = [p for p in wanted if p not in allowed]
+    if dropped:
+        print(f"gaitlab: {cfg.algo.name}: no {', '.join(dropped)} evaluation (only {', '.join(allowed)})")
+    return [p for p in wanted if p in allowed]
 
 
 def evaluate(cfg: Config, root: Path, skip: tuple[str, ...] = (), out_root: Optional[Path] = None) -> dict[str, dict[str, Any]]:

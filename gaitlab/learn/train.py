@@ -1,4 +1,5 @@
-"""``task=train``: one seeded PPO run (SB3) that resumes, then its 50-trial evaluation.
+"""``task=train``: one seeded run (SB3 PPO, or SAC / TD3 with ``algo=``) that resumes, then its
+50-trial evaluation.
 
 The run directory follows DESIGN §3. Re-running the same command on an unfinished run
 continues from its newest checkpoint to the same total; a finished run is refused
@@ -16,20 +17,19 @@ from typing import Callable, Optional
 import gymnasium as gym
 import torch
 from omegaconf import OmegaConf
-from stable_baselines3 import PPO
 from stable_baselines3.common.logger import Logger, TensorBoardOutputFormat
 from stable_baselines3.common.utils import set_random_seed
 from stable_baselines3.common.vec_env import VecEnv, VecMonitor, VecNormalize
 
 from gaitlab.config import EVAL_POLICIES, EXECUTION_ONLY_KEYS, Config, ConfigError, to_yaml
 from gaitlab.envs.locomotion import LocomotionEnv
+from gaitlab.learn.algorithms import Model, algorithm_class, build_model, discount
 from gaitlab.learn.callbacks import (
-    AppendingCSVWriter, BestModel, EpisodeLog, RolloutCheckpoint, StopOnSignal, UpdateThreads,
+    AppendingCSVWriter, BestModel, EpisodeLog, RolloutCheckpoint, StopOnSignal, UpdateThreads, replay_buffer_path,
 )
 from gaitlab.learn.vec_env import make_vec_env
 from gaitlab.runs import RunPaths, is_done, latest_checkpoint, now_iso, provenance, read_meta, update_meta
 
-ACTIVATION_FNS = {"tanh": torch.nn.Tanh, "relu": torch.nn.ReLU, "elu": torch.nn.ELU, "leaky_relu": torch.nn.LeakyReLU}
 # Keys that may differ between the first launch of a run and its resumption.
 # A budget may grow on resume (extending an unfinished run); everything that shapes learning must match.
 RESUMABLE_DIFFERENCES = (
@@ -191,42 +191,21 @@ def build_venv(cfg: Config) -> VecNormalize:
         factories, cfg.train.vec_env, cfg.train.n_workers, info_keys=TRAINING_INFO_KEYS, spin_ms=cfg.train.worker_spin_ms
     )
     venv = VecMonitor(venv, info_keywords=INFO_KEYWORDS)
-    return VecNormalize(venv, norm_obs=cfg.train.normalize_obs, norm_reward=cfg.train.normalize_reward, gamma=cfg.ppo.gamma)
+    return VecNormalize(venv, norm_obs=cfg.train.normalize_obs, norm_reward=cfg.train.normalize_reward, gamma=discount(cfg))
 
 
-def build_model(cfg: Config, venv: VecNormalize) -> PPO:
-    """PPO with the table's hyperparameters (rollout n_steps split over the envs)."""
-    ppo = cfg.ppo
-    return PPO(
-        "MlpPolicy",
-        venv,
-        n_steps=ppo.n_steps // cfg.train.n_envs,
-        batch_size=ppo.batch_size,
-        learning_rate=ppo.learning_rate,
-        n_epochs=ppo.n_epochs,
-        gamma=ppo.gamma,
-        gae_lambda=ppo.gae_lambda,
-        clip_range=ppo.clip_range,
-        ent_coef=ppo.ent_coef,
-        vf_coef=ppo.vf_coef,
-        max_grad_norm=ppo.max_grad_norm,
-        policy_kwargs={
-            "activation_fn": ACTIVATION_FNS[ppo.activation_fn],
-            "net_arch": {"pi": list(ppo.actor_arch), "vf": list(ppo.critic_arch)},
-            "log_std_init": ppo.log_std_init,
-        },
-        seed=cfg.seed,
-        device="cpu",
-        verbose=0,
-    )
-
-
-def _load_checkpoint(cfg: Config, checkpoint: tuple[int, Path, Path]) -> tuple[PPO, VecNormalize]:
+def _load_checkpoint(cfg: Config, checkpoint: tuple[int, Path, Path]) -> tuple[Model, VecNormalize]:
     steps, model_path, vecnorm_path = checkpoint
     venv = build_venv(cfg)
     try:
         loaded = VecNormalize.load(str(vecnorm_path), venv.venv)
-        model = PPO.load(str(model_path), env=loaded, device="cpu")
+        model = algorithm_class(cfg.algo.name).load(str(model_path), env=loaded, device="cpu")
+        buffer = replay_buffer_path(model_path)
+        if cfg.algo.off_policy:
+            if buffer.exists():
+                model.load_replay_buffer(str(buffer))
+            else:  # a documented warm restart: the policy and critics resume, the buffer refills
+                print(f"gaitlab: no replay buffer beside {model_path.name}; resuming with an empty one", flush=True)
     except Exception as error:  # a truncated zip or pickle
         venv.close()
         raise ConfigError(
@@ -269,12 +248,12 @@ def train(cfg: Config, root: Path) -> Path:
     model.set_logger(
         Logger(str(paths.progress.parent), [AppendingCSVWriter(paths.progress), TensorBoardOutputFormat(str(paths.tensorboard))])
     )
-    saver = RolloutCheckpoint(paths, cfg.train.checkpoint_every)
+    saver = RolloutCheckpoint(paths, cfg.train.checkpoint_every, save_replay_buffer=cfg.algo.off_policy)
     callbacks = [saver, EpisodeLog(paths.monitor, elapsed_before),
                  UpdateThreads(cfg.train.update_threads, cfg.train.torch_threads)]
     if cfg.train.save_best:
         best_so_far = (meta.get("best_model") or {}).get("ep_rew_mean") if (checkpoint and paths.best_model.exists()) else None
-        callbacks.insert(1, BestModel(paths, best_so_far))
+        callbacks.insert(1, BestModel(paths, best_so_far, check_every=cfg.ppo.n_steps))
     start_steps, start_time = model.num_timesteps, time.monotonic()
     try:
         with StopOnSignal(saver):

@@ -96,3 +96,20 @@ def test_every_ablation_row_composes_and_names_itself(variant):
     cfg = load_config(["experiment=ablation_cpg", f"ablation={variant}", "method=cpg_mod"])
     assert cfg.variant == variant and cfg.experiment_name == "ablation_cpg"
     assert cfg.env.name == "plain" and cfg.train.total_timesteps == 1_000_000
+
+
+@pytest.mark.parametrize("algo", ["ppo", "sac", "td3"])
+def test_every_algorithm_composes_with_every_method(algo):
+    for method in ("direct", "cpg", "cpg_mod"):
+        cfg = load_config([f"algo={algo}", f"method={method}"])
+        assert cfg.algo.name == algo and cfg.algo.off_policy == (algo != "ppo")
+
+
+def test_off_policy_learners_need_no_ppo_rollout_split_and_bad_values_name_their_key():
+    assert load_config(["algo=sac", "train.n_envs=3", "train.vec_env=dummy"]).train.n_envs == 3
+    with pytest.raises(ConfigError, match="train.n_envs"):
+        load_config(["train.n_envs=3", "train.vec_env=dummy"])  # PPO: 16,384 is not divisible by 3
+    with pytest.raises(ConfigError, match=r"algo\.gradient_steps"):
+        load_config(["algo=td3", "algo.gradient_steps=0"])
+    with pytest.raises(ConfigError, match=r"algo\.name"):
+        load_config(["algo.name=ddpg"])

@@ -1,0 +1,16 @@
+# SAC (stable-baselines3), an extension (thesis §4.2 names it as future work).
+# Values: rl-baselines3-zoo's tuned SAC for the PyBullet locomotion envs (hyperparams/sac.yml,
+# "pybullet-defaults": HalfCheetah/Ant/Walker2D/HopperBulletEnv-v0) except where noted.
+name: sac
+learning_rate: 7.3e-4
+buffer_size: 300000
+batch_size: 256
+learning_starts: 10000
+tau: 0.02
+gamma: 0.99          # zoo: 0.98, a 50-step horizon; at 500 Hz that is 0.1 s, so the thesis's PPO value
+train_freq: 8        # zoo: 8 steps of 1 env; here 8 vector steps of train.n_envs (8) envs = 64 transitions
+gradient_steps: 64   # zoo: 8 per 8 transitions; kept at one gradient step per transition
+net_arch: [400, 300]
+ent_coef: auto
+use_sde: true
+log_std_init: -3.0
