@@ -116,6 +116,10 @@ def run_task(cfg: Config) -> None:
         from gaitlab.vision.dataset import collect
 
         print(json.dumps(collect(cfg)))
+    elif cfg.task == "probe":  # issue 11: does the latent carry the terrain?
+        from gaitlab.vision.probe import run_probe
+
+        print(json.dumps(run_probe(cfg), indent=2))
     elif cfg.task == "video":
         from gaitlab.video import run_video
 

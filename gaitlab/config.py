@@ -18,7 +18,7 @@ from omegaconf import DictConfig, OmegaConf
 CONF_DIR = Path(__file__).resolve().parent.parent / "conf"
 ENV_NAMES = ("plain", "slope")
 METHOD_NAMES = ("direct", "cpg", "cpg_mod")
-TASKS = ("train", "evaluate", "rollout", "bench", "collect", "vae", "video")
+TASKS = ("train", "evaluate", "rollout", "bench", "collect", "vae", "video", "probe")
 PENALTIES = ("time", "distance")
 ACTIVATIONS = ("tanh", "relu", "elu", "leaky_relu")
 VEC_ENVS = ("dummy", "subproc")
