@@ -203,6 +203,9 @@ def comparable_config(run: Run, ignore_sections: Sequence[str] = ()) -> dict[str
     flat["eval.policy"] = run.policy  # a re-evaluation may differ from config.yaml
     flat["eval.model"] = run.model
     ignored_sections = IGNORED_SECTIONS.get(run.task, ())
+    # the open-loop gait only matters to task=rollout and to runs that start every episode from it
+    if run.get("env.random_cpg_init", True):
+        flat = {k: v for k, v in flat.items() if not k.startswith("cpg.rollout_params.")}
     kept = {}
     for key, value in flat.items():
         if key in IGNORED_KEYS or key.split(".")[0] in ignored_sections or key.split(".")[0] in ignore_sections:
