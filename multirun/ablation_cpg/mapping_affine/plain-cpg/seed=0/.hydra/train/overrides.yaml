@@ -1,0 +1,5 @@
+- ablation=mapping_affine
+- method=cpg
+- seed=0
+- experiment=ablation_cpg
+- train.progress_bar=False
