@@ -87,7 +87,7 @@ THESIS_3_2 = (
 IGNORED_KEYS = (
     "seed", "run_dir", "experiment_name", "variant", "overwrite", *EXECUTION_ONLY_KEYS,
     # how a run was evaluated is compared as eval.policy and eval.model (see comparable_config)
-    "eval.deterministic", "eval.extra_policies", "eval.n_workers", "eval.out_dir",
+    "eval.deterministic", "eval.extra_policies", "eval.n_workers", "eval.out_dir", "eval.tag",
     "vae.out_dir", "vae.export_dir", "vae.progress_bar", "collect.progress_bar",
 )
 IGNORED_SECTIONS = {"train": ("rollout", "bench", "collect", "video"), "vae": ()}

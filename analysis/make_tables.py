@@ -38,7 +38,7 @@ import pandas as pd
 if __package__ in (None, ""):  # run as a script: make `analysis` importable
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from analysis import ablation, collect  # noqa: E402
+from analysis import ablation, collect, robustness  # noqa: E402
 from analysis.collect import Group, TableSpec  # noqa: E402
 from gaitlab import runs  # noqa: E402
 
@@ -420,6 +420,12 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
 
     for experiment, markdown, rows in ablation.build_ablation_tables(loaded, reward):
         write(out, experiment, markdown, rows)
+        sections.append(markdown)
+
+    rows = robustness.robustness_rows(loaded)
+    if rows:
+        markdown = robustness.robustness_markdown(rows)
+        write(out, "robustness", markdown, rows)
         sections.append(markdown)
     return "\n\n".join(sections) + "\n"
 

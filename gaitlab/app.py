@@ -54,12 +54,16 @@ def run_train(cfg: Config) -> dict[str, float]:
 def run_evaluate(cfg: Config) -> dict[str, float]:
     """Evaluate an existing run with this command's ``eval.*`` settings: the policies it lacks
     (all of them with ``overwrite=true``), into the run directory or ``eval.out_dir``."""
-    from gaitlab.learn.evaluate import evaluate, evaluation_policies, format_summary, load_run_config
+    from gaitlab.learn.evaluate import (
+        evaluate, evaluation_policies, format_summary, load_run_config, perturbation_settings,
+    )
     from gaitlab.runs import RunPaths, read_meta, update_meta
 
     root = resolve_run_dir(cfg)
     run_cfg = dataclasses.replace(load_run_config(root), eval=cfg.eval, run_dir=str(root))
     out_root = Path(cfg.eval.out_dir) if cfg.eval.out_dir else None
+    if cfg.eval.tag is not None and out_root is None:  # a robustness evaluation kept with the run
+        out_root = RunPaths(root).robustness(cfg.eval.tag)
     summary_file = out_root / "evaluation.json" if out_root else None
     if summary_file is not None:
         recorded = json.loads(summary_file.read_text()) if summary_file.exists() else {}
@@ -87,7 +91,9 @@ def run_evaluate(cfg: Config) -> dict[str, float]:
     main = merged.get(policies[0]) or next(iter(summaries.values()))
     if summary_file is not None:
         summary_file.parent.mkdir(parents=True, exist_ok=True)
-        summary_file.write_text(json.dumps({"run_dir": str(root), "evaluation": main, "evaluations": merged},
+        summary_file.write_text(json.dumps({"run_dir": str(root), "tag": cfg.eval.tag,
+                                            "settings": perturbation_settings(run_cfg),
+                                            "evaluation": main, "evaluations": merged},
                                            indent=2, default=str) + "\n")
     else:
         update_meta(root, evaluation=main, evaluations=merged)

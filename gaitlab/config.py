@@ -8,6 +8,7 @@ them types, reject unknown keys and check cross-field constraints in ``__post_in
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Optional, Sequence
@@ -537,6 +538,9 @@ class EvalConfig:
     randomize: RandomizeConfig = field(default_factory=RandomizeConfig)
     push: PushConfig = field(default_factory=PushConfig)
     inherit_perturbations: bool = True
+    # task=evaluate: keep this evaluation as <run_dir>/robustness/<tag>/ (eval*/, evaluation.json
+    # with the perturbations used), where analysis/make_tables.py's robustness table reads it
+    tag: Optional[str] = None
     # task=evaluate: write eval*/ and evaluation.json here instead of into the run directory
     # (the shipped policies of conf/policy/ do, so committed runs stay untouched)
     out_dir: Optional[str] = None
@@ -548,6 +552,9 @@ class EvalConfig:
             _require(policy in EVAL_POLICIES, "eval.extra_policies", f"unknown policy {policy!r}; choose from {EVAL_POLICIES}")
         _require(self.model in EVAL_MODELS, "eval.model", f"unknown model {self.model!r}; choose best or final")
         _require(self.n_workers > 0, "eval.n_workers", "must be positive (trials run in that many processes)")
+        if self.tag is not None:
+            _require(bool(re.fullmatch(r"[A-Za-z0-9_.-]+", self.tag)), "eval.tag",
+                     f"must be a plain name (letters, digits, _ . -), got {self.tag!r}")
         if self.time_limit_s is not None:
             _require(self.time_limit_s > 0, "eval.time_limit_s", "must be positive or null (env.eval_time_limit_s)")
 

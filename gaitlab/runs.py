@@ -93,6 +93,10 @@ class RunPaths:
         """``eval/`` (the main evaluation) or ``eval_<policy>/`` (an extra one)."""
         return self.root / ("eval" if policy is None else f"eval_{policy}")
 
+    def robustness(self, tag: str) -> Path:
+        """``robustness/<tag>/``: an evaluation under other perturbations (its own eval*/ dirs)."""
+        return self.root / "robustness" / tag
+
     @property
     def trials(self) -> Path:
         return self.eval_dir() / "trials.csv"

@@ -270,6 +270,12 @@ ALGORITHM_POLICIES = {"ppo": ("deterministic", "stochastic", "expected"), "sac":
                       "td3": ("deterministic",)}
 
 
+def perturbation_settings(cfg: Config) -> dict[str, Any]:
+    """The noise, randomisation and push the trials run under (after ``evaluation_env``)."""
+    env_cfg = evaluation_env(cfg)
+    return {key: dataclasses.asdict(getattr(env_cfg, key)) for key in ("noise", "randomize", "push")}
+
+
 def evaluation_policies(cfg: Config) -> list[str]:
     """The main policy (``eval.deterministic``) first, then the extra ones, without repeats
     and without those the algorithm has no meaning for (said once)."""

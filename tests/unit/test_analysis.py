@@ -22,7 +22,7 @@ REPO = Path(__file__).resolve().parents[2]
 FIXTURE = REPO / "tests" / "fixtures" / "analysis"
 RUNS = FIXTURE / "multirun"
 EXPECTED = FIXTURE / "expected"
-FIXTURE_ARGS = ["--reward-threshold", "-120", "--success-threshold", "0.5", "--success-window", "3"]  # = make_fixture.sh
+FIXTURE_ARGS = ["--reward-threshold", "-140", "--success-threshold", "0.5", "--success-window", "3"]  # = make_fixture.sh
 
 
 def test_tables_reproduce_the_committed_golden_tables_exactly(tmp_path, capsys):
@@ -156,3 +156,17 @@ def test_ablation_rows_name_the_switch_they_change_and_stay_out_of_table_4_3():
     assert set(rows.loc[rows["variant"] == "default", "n_seeds"]) == {2}
     plain = pd.read_csv(EXPECTED / "table_4_3.csv")
     assert not plain["runs"].str.contains("ablation").any()
+
+
+def test_robustness_table_sets_each_perturbation_beside_the_nominal_evaluation():
+    rows = pd.read_csv(EXPECTED / "robustness.csv")
+    cpg_mod = rows[(rows["table"] == "table_4_3") & (rows["method"] == "cpg_mod")]
+    assert set(cpg_mod["evaluation"]) == {"nominal", "imu_noise", "push"}
+    assert list(cpg_mod.loc[cpg_mod["evaluation"] == "nominal", "policy"]) == ["deterministic"]
+    noise = cpg_mod[cpg_mod["evaluation"] == "imu_noise"]
+    assert set(noise["policy"]) == {"deterministic", "stochastic"}
+    assert set(noise["evaluated_with"]) == {"imu_angle_std_rad=0.05, imu_rate_std_radps=0.2"}
+    push = cpg_mod[cpg_mod["evaluation"] == "push"]
+    assert list(push["evaluated_with"]) == ["push=15Ns@90.0deg"] and list(push["policy"]) == ["deterministic"]
+    assert set(cpg_mod["seeds"]) == {"0, 1"} and set(cpg_mod["trials"]) == {6}
+    assert set(cpg_mod["trained_with"]) == {"none"}

@@ -1,0 +1,101 @@
+"""Robustness table (issue 13): success and final pose of each method and training setting under
+the perturbations of its robustness evaluations (``task=evaluate eval.tag=<name> eval.noise.* ...``,
+kept in ``<run>/robustness/<tag>/``), beside its nominal evaluation, pooled over seeds.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from typing import Any, Sequence
+
+import pandas as pd
+
+from analysis import collect
+from analysis.collect import Run
+from gaitlab import runs
+
+NOMINAL = "nominal"
+
+
+def describe(settings: dict[str, Any]) -> str:
+    """A short text of the active noise / randomisation / push settings ('none' when clean)."""
+    parts = []
+    noise = {k: v for k, v in (settings.get("noise") or {}).items() if k != "imu_bias_tau_s" and v}
+    parts += [f"{k}={v:g}" for k, v in noise.items()]
+    randomize = {k: v for k, v in (settings.get("randomize") or {}).items() if k != "payload_offset_m" and v is not None}
+    parts += [f"{k}={list(v)}" for k, v in randomize.items()]
+    push = settings.get("push") or {}
+    if push.get("impulse_ns"):
+        parts.append(f"push={push['impulse_ns']:g}Ns@{push.get('direction_deg')}deg")
+    return ", ".join(parts) or "none"
+
+
+def training_setting(run: Run) -> str:
+    """What the run trained under, in the same words."""
+    return describe({key: run.get(f"env.{key}") or {} for key in ("noise", "randomize", "push")})
+
+
+def robustness_rows(loaded: Sequence[Run]) -> list[dict[str, Any]]:
+    """One row per table, method, training setting, evaluation setting and policy."""
+    buckets: dict[tuple, list[pd.DataFrame]] = {}
+    seeds: dict[tuple, set[int]] = {}
+    for run in loaded:
+        if run.task != "train" or run.evaluation is not None:
+            continue
+        evaluations = []
+        for summary_file in sorted((run.root / "robustness").glob("*/evaluation.json")):
+            record = json.loads(summary_file.read_text())
+            root = summary_file.parent
+            for policy in (record.get("evaluations") or {}):
+                trials = root / ("eval" if policy == record["evaluation"].get("policy") else f"eval_{policy}") / "trials.csv"
+                if trials.exists():
+                    evaluations.append((record.get("tag") or root.name, describe(record.get("settings") or {}),
+                                        policy, pd.read_csv(trials)))
+        if not evaluations:
+            continue
+        nominal = [(NOMINAL, "as trained", run.policy, run.trials())]
+        for extra in runs.extra_evaluations(run.root):
+            nominal.append((NOMINAL, "as trained", extra, runs.load_trials(run.root, extra)))
+        table = collect.table_of(run) or "other"
+        for tag, setting, policy, trials in nominal + evaluations:
+            key = (table, str(run.get("method.name")), training_setting(run), tag, setting, policy)
+            buckets.setdefault(key, []).append(trials)
+            seeds.setdefault(key, set()).add(run.seed)
+    rows = []
+    for key in sorted(buckets, key=lambda k: (k[0], collect.METHODS.index(k[1]) if k[1] in collect.METHODS else 9,
+                                              k[2], k[3] != NOMINAL, k[3], k[5])):
+        frames = buckets[key]
+        final_x = [float(t["final_x_m"].mean()) for t in frames]
+        successes = sum(int(t["reached_goal"].astype(bool).sum()) for t in frames)
+        n = sum(len(t) for t in frames)
+        low, high = collect.wilson_ci(successes, n)
+        x_low, x_high = collect.bootstrap_ci(final_x)
+        rows.append({
+            "table": key[0], "method": key[1], "trained_with": key[2], "evaluation": key[3], "evaluated_with": key[4],
+            "policy": key[5], "seeds": ", ".join(str(s) for s in sorted(seeds[key])), "trials": n,
+            "mean_final_x_m": collect.finite_mean(final_x), "mean_final_x_m_ci_low": x_low, "mean_final_x_m_ci_high": x_high,
+            "successes": successes, "success_rate": successes / n if n else math.nan,
+            "success_rate_ci_low": low, "success_rate_ci_high": high,
+        })
+    return rows
+
+
+def robustness_markdown(rows: list[dict[str, Any]]) -> str:
+    """Markdown of the robustness table."""
+    headers = ["Table", "Method", "Trained with", "Evaluation", "Evaluated with", "Policy", "Seeds", "Trials",
+               "Mean final pose [m]", "Success rate [95% Wilson]"]
+    lines = ["| " + " | ".join(headers) + " |", "|" + "---|" * len(headers)]
+    for r in rows:
+        pose = f"{r['mean_final_x_m']:.2f}"
+        if math.isfinite(r["mean_final_x_m_ci_low"]):
+            pose += f" [{r['mean_final_x_m_ci_low']:.2f}, {r['mean_final_x_m_ci_high']:.2f}]"
+        success = (f"{100 * r['success_rate']:.0f}% ({r['successes']}/{r['trials']}) "
+                   f"[{100 * r['success_rate_ci_low']:.0f}%, {100 * r['success_rate_ci_high']:.0f}%]")
+        lines.append("| " + " | ".join([r["table"], collect.METHOD_LABELS.get(r["method"], r["method"]), r["trained_with"],
+                                         r["evaluation"], r["evaluated_with"], r["policy"], r["seeds"], str(r["trials"]),
+                                         pose, success]) + " |")
+    note = ("Each run's nominal evaluation (as trained) beside its robustness evaluations (task=evaluate eval.tag=...); "
+            "seeds pooled per row: final pose is the mean over seeds (95 % percentile bootstrap), success pools the "
+            "trials (95 % Wilson).")
+    return "\n\n".join(["### Robustness", "\n".join(lines), note])
