@@ -12,7 +12,6 @@ import math
 from dataclasses import dataclass
 from typing import Any, Optional, Sequence
 
-import numpy as np
 
 from analysis import collect
 from analysis.collect import Run
@@ -156,25 +155,4 @@ def build_ablation_tables(loaded: Sequence[Run], reward_threshold: float) -> lis
     return tables
 
 
-def learning_curves(group: AblationGroup) -> Optional[tuple[np.ndarray, np.ndarray]]:
-    """(timesteps grid, rewards per seed on it) where every seed of the group has data, or None."""
-    curves = []
-    for run in group.runs:
-        if not runs.RunPaths(run.root).progress.exists():
-            continue
-        progress = runs.load_progress(run.root)
-        if "rollout/ep_rew_mean" not in progress.columns:
-            continue
-        curve = progress[["time/total_timesteps", "rollout/ep_rew_mean"]].dropna().to_numpy(dtype=float)
-        if len(curve):
-            curves.append(curve)
-    if not curves:
-        return None
-    grid = np.unique(np.concatenate([c[:, 0] for c in curves]))
-    grid = grid[grid <= min(c[-1, 0] for c in curves)]
-    if len(grid) == 0:
-        return None
-    return grid, np.vstack([np.interp(grid, c[:, 0], c[:, 1]) for c in curves])
-
-
-__all__ = ["AblationGroup", "ablation_groups", "build_ablation_tables", "learning_curves"]
+__all__ = ["AblationGroup", "ablation_groups", "build_ablation_tables"]

@@ -382,6 +382,28 @@ def first_reward_crossing(run: Run, threshold: float) -> Optional[int]:
     return int(hit.iloc[0]) if len(hit) else None
 
 
+def reward_curves_over_seeds(group_runs: Sequence[Run]) -> Optional[tuple[np.ndarray, np.ndarray]]:
+    """(timesteps grid, ``rollout/ep_rew_mean`` per seed on it) over the span every seed has
+    logged, or None without data: the line and band of the training-curve figures."""
+    curves = []
+    for run in group_runs:
+        if not runs.RunPaths(run.root).progress.exists():
+            continue
+        progress = runs.load_progress(run.root)
+        if "rollout/ep_rew_mean" not in progress.columns:
+            continue
+        curve = progress[["time/total_timesteps", "rollout/ep_rew_mean"]].dropna().to_numpy(dtype=float)
+        if len(curve):
+            curves.append(curve)
+    if not curves:
+        return None
+    grid = np.unique(np.concatenate([c[:, 0] for c in curves]))
+    grid = grid[grid <= min(c[-1, 0] for c in curves)]  # where every seed has data
+    if len(grid) == 0:
+        return None
+    return grid, np.vstack([np.interp(grid, c[:, 0], c[:, 1]) for c in curves])
+
+
 # ------------------------------------------------------------------------------------------
 # Statistics
 

@@ -218,27 +218,14 @@ def reward_curves(groups: Sequence[Group], table: str, figure: str, path: Path) 
     fig, ax = plt.subplots(figsize=(9.5, 4.8))
     plotted = 0
     for index, group in enumerate(groups):
-        curves = []
-        for run in group.runs:
-            if not runs.RunPaths(run.root).progress.exists():
-                continue
-            progress = runs.load_progress(run.root)
-            if "rollout/ep_rew_mean" not in progress.columns:
-                continue
-            curve = progress[["time/total_timesteps", "rollout/ep_rew_mean"]].dropna()
-            if len(curve):
-                curves.append(curve.to_numpy(dtype=float))
-        if not curves:
+        curves = collect.reward_curves_over_seeds(group.runs)
+        if curves is None:
             continue
-        grid = np.unique(np.concatenate([c[:, 0] for c in curves]))
-        grid = grid[grid <= min(c[-1, 0] for c in curves)]  # where every seed has data
-        if len(grid) == 0:
-            continue
-        stacked = np.vstack([np.interp(grid, c[:, 0], c[:, 1]) for c in curves])
+        grid, stacked = curves
         style = _line_style(sum(1 for g in groups[:index] if g.key == group.key))
-        label = f"{group.label} ({len(curves)} seed{'s' if len(curves) > 1 else ''})"
+        label = f"{group.label} ({len(stacked)} seed{'s' if len(stacked) > 1 else ''})"
         ax.plot(grid, stacked.mean(axis=0), color=_color(group), ls=style, lw=1.8, label=label)
-        if len(curves) > 1:
+        if len(stacked) > 1:
             ax.fill_between(grid, stacked.min(axis=0), stacked.max(axis=0), color=_color(group), alpha=0.2, lw=0)
         plotted += 1
     if not plotted:
@@ -422,7 +409,7 @@ def ablation_curves(loaded: Sequence[Run], path: Path) -> Path:
     fig, axes = plt.subplots(1, len(methods), figsize=(6.2 * len(methods), 4.6), squeeze=False, sharey=True)
     for ax, method in zip(axes[0], methods):
         for group in (g for g in unique if g.method == method):
-            curves = ablation.learning_curves(group)
+            curves = collect.reward_curves_over_seeds(group.runs)
             if curves is None:
                 continue
             grid, stacked = curves
