@@ -138,14 +138,14 @@ def run_bench(cfg: Config) -> list[dict[str, object]]:
         raw_after = median_raw_physics_rate(cfg)
         console.print(f"raw stepSimulation before / after the training rows: {raw:.0f} / {raw_after:.0f} steps/s")
         raw = (raw + raw_after) / 2
-        train_table = Table(title=f"end-to-end PPO training, cpg_mod ({cfg.bench.train_timesteps} steps from scratch)")
-        for column in ("env", "envs/vec_env/workers", "policy steps/s", "x raw physics (1 core, mean)",
+        train_table = Table(title=f"end-to-end training, cpg_mod ({cfg.bench.train_timesteps} steps from scratch)")
+        for column in ("env", "algo", "envs/vec_env/workers", "policy steps/s", "x raw physics (1 core, mean)",
                        "hours for 1e7 steps"):
             train_table.add_column(column, justify="right")
         for row in training:
             row["x_raw_physics"] = float(row["physics_steps_per_s"]) / raw
             train_table.add_row(
-                str(row["env"]), str(row["setting"]), f"{row['steps_per_s']:.0f}",
+                str(row["env"]), str(row["algo"]), str(row["setting"]), f"{row['steps_per_s']:.0f}",
                 f"{row['x_raw_physics']:.2f}x", f"{row['hours_for_1e7']:.2f}",
             )
         console.print(train_table)

@@ -378,11 +378,15 @@ class BenchConfig:
     repeats: int = 3
     train_timesteps: int = 32768
     train_settings: list[str] = field(default_factory=lambda: ["1/dummy/1", "8/dummy/1", "8/subproc/2", "16/subproc/2", "32/subproc/2"])
+    # off-policy learners measured at the default env setting (learning_starts counts in the budget)
+    algos: list[str] = field(default_factory=lambda: ["ppo", "sac", "td3"])
 
     def __post_init__(self) -> None:
         _require(self.steps > 0, "bench.steps", "must be positive")
         _require(self.repeats > 0, "bench.repeats", "must be positive")
         _require(self.train_timesteps >= 0, "bench.train_timesteps", "must be >= 0 (0 skips the training rows)")
+        for algo in self.algos:
+            _require(algo in ALGOS, "bench.algos", f"unknown algorithm {algo!r}; choose from {ALGOS}")
 
 
 @dataclass

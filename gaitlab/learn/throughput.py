@@ -1,4 +1,4 @@
-"""End-to-end PPO training throughput (collection + updates), for ``task=bench``."""
+"""End-to-end training throughput (collection + updates) of each algorithm, for ``task=bench``."""
 
 from __future__ import annotations
 
@@ -8,7 +8,8 @@ import torch
 
 from gaitlab.config import Config, ConfigError, load_config
 from gaitlab.learn.callbacks import UpdateThreads
-from gaitlab.learn.train import build_model, build_venv
+from gaitlab.learn.algorithms import build_model
+from gaitlab.learn.train import build_venv
 
 
 def parse_setting(setting: str) -> tuple[int, str, int]:
@@ -34,10 +35,13 @@ def training_rate(cfg: Config, timesteps: int) -> float:
 
 
 def training_rows(cfg: Config) -> list[dict[str, object]]:
-    """Throughput of plain cpg_mod at each ``bench.train_settings`` and of the shipped slope setup."""
+    """Throughput of plain cpg_mod at each ``bench.train_settings``, of the shipped slope setup,
+    and of each off-policy learner of ``bench.algos`` at the default env setting."""
     rows: list[dict[str, object]] = []
+    default = f"{cfg.train.n_envs}/{cfg.train.vec_env}/{cfg.train.n_workers}"
     cases = [("plain", setting, []) for setting in cfg.bench.train_settings]
-    cases.append(("slope", f"{cfg.train.n_envs}/{cfg.train.vec_env}/{cfg.train.n_workers}", []))
+    cases.append(("slope", default, []))
+    cases += [("plain", default, [f"algo={algo}"]) for algo in cfg.bench.algos if algo != "ppo"]
     for env_name, setting, extra in cases:
         n_envs, vec_env, n_workers = parse_setting(setting)
         overrides = [f"env={env_name}", "method=cpg_mod", f"train.n_envs={n_envs}", f"train.vec_env={vec_env}",
@@ -45,6 +49,7 @@ def training_rows(cfg: Config) -> list[dict[str, object]]:
         run_cfg = load_config(overrides)
         rate = training_rate(run_cfg, cfg.bench.train_timesteps)
         rows.append({"env": env_name + ("+vision" if run_cfg.env.vision else ""), "setting": setting,
+                     "algo": run_cfg.algo.name,
                      "steps_per_s": rate, "physics_steps_per_s": rate * cfg.control.action_repeat,
                      "hours_for_1e7": 1e7 / rate / 3600})
     return rows

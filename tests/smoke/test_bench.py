@@ -29,3 +29,11 @@ def test_train_settings_must_name_envs_vec_env_and_workers():
     assert parse_setting("32/subproc/2") == (32, "subproc", 2)
     with pytest.raises(ConfigError, match="bench.train_settings"):
         parse_setting("32-subproc")
+
+
+@pytest.mark.parametrize("algo", ["sac", "td3"])
+def test_training_rate_runs_real_off_policy_updates(algo):
+    cfg = load_config(["env=plain", "method=cpg_mod", f"algo={algo}", "train.n_envs=2", "train.vec_env=dummy",
+                       "algo.learning_starts=50", "algo.train_freq=4", "algo.gradient_steps=4",
+                       "algo.net_arch=[16,16]", "algo.batch_size=32"])
+    assert training_rate(cfg, 200) > 0
