@@ -216,7 +216,8 @@ def run_trials(cfg: Config, root: Path, model_choice: str, policy: str) -> list[
             finally:
                 runner.close()
         else:
-            context = multiprocessing.get_context("fork")
+            # forkserver, not fork: a forked child of a process with threads (submitit, loky) can deadlock
+            context = multiprocessing.get_context("forkserver")
             with context.Pool(workers, initializer=_worker_init, initargs=(cfg, root, model_choice, policy)) as pool:
                 for result in pool.imap_unordered(_worker_trial, range(episodes)):
                     results.append(result)

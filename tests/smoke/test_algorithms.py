@@ -15,7 +15,7 @@ pytestmark = pytest.mark.slow
 TINY = ["method=cpg_mod", "train.n_envs=2", "train.vec_env=dummy", "train.total_timesteps=2000",
         "train.checkpoint_every=200", "train.progress_bar=false", "algo.learning_starts=100", "algo.train_freq=4",
         "algo.gradient_steps=2", "algo.buffer_size=5000", "algo.batch_size=32", "algo.net_arch=[16,16]",
-        "eval.episodes=2", "eval.time_limit_s=0.5", "env.time_limit_s=0.2"]
+        "eval.episodes=2", "eval.time_limit_s=0.5", "env.time_limit_s=0.2", "eval.n_workers=1"]
 
 
 @pytest.mark.parametrize("algo, policies", [("sac", {"eval", "eval_stochastic"}), ("td3", {"eval"})])

@@ -27,6 +27,8 @@ TINY = [
     "eval.episodes=2",
     "eval.time_limit_s=0.5",
     "env.time_limit_s=0.2",  # training episodes end, so SB3 logs ep_rew_mean and a best model is kept
+    "eval.n_workers=1",  # no process pool for 2 tiny trials (test_parallel_evaluation_... covers it)
+    "eval.extra_policies=[stochastic]",
 ]
 
 
@@ -153,6 +155,15 @@ def test_evaluate_task_reevaluates_a_finished_run(tmp_path):
                      "eval.deterministic=false", "overwrite=true")
     assert "stochastic policy" in result.stdout
     assert len(pd.read_csv(root / "eval" / "trials.csv")) == 3 and (root / "model.zip").exists()
+
+
+def test_parallel_evaluation_gives_the_trials_of_a_serial_one(tmp_path):
+    root = tmp_path / "run"
+    gaitlab(*TINY, "method=cpg_mod", f"run_dir={root}")
+    serial = (root / "eval" / "trials.csv").read_text()
+    gaitlab("task=evaluate", f"run_dir={root}", "eval.episodes=2", "eval.time_limit_s=0.5", "eval.n_workers=2",
+            "eval.extra_policies=[stochastic]", "overwrite=true")
+    assert (root / "eval" / "trials.csv").read_text() == serial  # same seeds, same trials, any worker count
 
 
 def test_evaluate_task_adds_a_missing_policy_and_keeps_the_others(tmp_path):
