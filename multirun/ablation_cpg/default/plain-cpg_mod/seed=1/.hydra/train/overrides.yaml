@@ -1,0 +1,5 @@
+- ablation=default
+- method=cpg_mod
+- seed=1
+- experiment=ablation_cpg
+- train.progress_bar=False
