@@ -1,0 +1,5 @@
+- ablation=n_envs_1
+- method=cpg
+- seed=0
+- experiment=ablation_cpg
+- train.progress_bar=False
