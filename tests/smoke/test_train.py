@@ -149,7 +149,7 @@ def test_corrupt_checkpoint_is_a_clear_error(tmp_path):
 def test_evaluate_task_reevaluates_a_finished_run(tmp_path):
     root = tmp_path / "run"
     gaitlab(*TINY, f"run_dir={root}")
-    refused = gaitlab("task=evaluate", f"run_dir={root}", check=False)
+    refused = gaitlab("task=evaluate", f"run_dir={root}", "eval.extra_policies=[stochastic]", check=False)
     assert refused.returncode == 2 and "overwrite=true" in refused.stderr
     result = gaitlab("task=evaluate", f"run_dir={root}", "eval.episodes=3", "eval.time_limit_s=0.5",
                      "eval.deterministic=false", "overwrite=true")
