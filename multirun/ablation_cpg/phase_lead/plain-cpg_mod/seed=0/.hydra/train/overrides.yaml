@@ -1,0 +1,5 @@
+- ablation=phase_lead
+- method=cpg_mod
+- seed=0
+- experiment=ablation_cpg
+- train.progress_bar=False
