@@ -116,14 +116,14 @@ hydra:
     - hydra.mode=MULTIRUN
     task:
     - experiment=ablation_cpg
-    - ablation=n_envs_1
-    - method=cpg
+    - ablation=phase_lead
+    - method=cpg_mod
     - seed=0
     - train.progress_bar=false
   job:
     name: gaitlab
     chdir: false
-    override_dirname: ablation=n_envs_1,experiment=ablation_cpg,method=cpg,seed=0,train.progress_bar=false
+    override_dirname: ablation=phase_lead,experiment=ablation_cpg,method=cpg_mod,seed=0,train.progress_bar=false
     id: ???
     num: ???
     config_name: config
@@ -152,12 +152,12 @@ hydra:
     choices:
       policy: null
       experiment: ablation_cpg
-      ablation: n_envs_1
+      ablation: phase_lead
       collect: default
       vae: default
       algo: ppo
       ppo: plain
-      method: cpg
+      method: cpg_mod
       env: plain
       hydra/env: default
       hydra/callbacks: null
@@ -240,7 +240,7 @@ env:
     - 6.0
     direction_deg: 90.0
 method:
-  name: cpg
+  name: cpg_mod
   residual_rad: 0.1
   action_mapping: clip
   residual_mapping: code
@@ -257,9 +257,9 @@ cpg:
   - 4.0
   phase_offsets_rad:
   - 0.0
-  - 4.71238898038469
-  - 3.141592653589793
   - 1.5707963267948966
+  - 3.141592653589793
+  - 4.71238898038469
   init_ranges:
   - - 1.5
     - 5.0
@@ -338,9 +338,9 @@ algo:
   target_noise_clip: 0.5
 train:
   total_timesteps: 1000000
-  n_envs: 1
-  vec_env: dummy
-  n_workers: 1
+  n_envs: 8
+  vec_env: subproc
+  n_workers: 2
   checkpoint_every: 200000
   normalize_obs: true
   normalize_reward: true
@@ -416,7 +416,7 @@ video:
   overlay: true
   progress_bar: true
 experiment_name: ablation_cpg
-variant: n_envs_1
+variant: phase_lead
 run_dir: outputs/${env.name}-${method.name}/seed=${seed}
 overwrite: false
 collect:
