@@ -103,6 +103,7 @@ class LocomotionEnv(gym.Env):
         self._x_prev = 0.0
         self._episode_terms = [0.0, 0.0, 0.0]
         self._energy_j = 0.0
+        self._track_energy = evaluation or env_cfg.reward.energy_weight > 0
         # Extensions (off by default; then nothing below draws a random number)
         self._noise = SensorNoise(env_cfg.noise, self.dt_s * self.action_repeat) if env_cfg.noise.active else None
         self._randomize = env_cfg.randomize if env_cfg.randomize.active else None
@@ -163,8 +164,10 @@ class LocomotionEnv(gym.Env):
             self._step += 1
             state = self.robot.read()
             x, y = float(state.position_m[0]), float(state.position_m[1])
-            power_w = float(np.abs(state.motor_torques_nm * state.motor_velocities_radps).sum())
-            self._energy_j += power_w * self.dt_s
+            power_w = 0.0
+            if self._track_energy:  # evaluation (cost of transport) or the energy reward term only
+                power_w = float(np.abs(state.motor_torques_nm * state.motor_velocities_radps).sum())
+                self._energy_j += power_w * self.dt_s
 
             sim_error = not state.finite or state.speed_mps > env_cfg.max_base_speed_mps
             reached_goal = not sim_error and x >= env_cfg.goal_m
@@ -282,7 +285,7 @@ class LocomotionEnv(gym.Env):
             "cpg_phase_rad": self.actions.cpg.phase_rad if self.uses_cpg else None,
             "motor_targets": self._motor_targets.copy(),
             "motor_angles": state.motor_angles_rad.copy(),
-            "energy_j": self._energy_j,
+            "energy_j": self._energy_j,  # counted in evaluation envs or with an energy term, else 0
         }
 
 

@@ -141,7 +141,7 @@ def test_energy_is_the_sum_of_motor_work_and_cost_of_transport_divides_by_m_g_d(
         assert row["final_x_m"] > 0.5
         # the row's value is E / (m g d) with E the env's count for the whole trial
         env.reset(seed=2)
-        energy, done = 0.0, False
+        done = False
         while not done:
             _, _, terminated, truncated, info = env.step(hold)
             done = terminated or truncated
