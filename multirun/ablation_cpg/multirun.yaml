@@ -116,14 +116,14 @@ hydra:
     - hydra.mode=MULTIRUN
     task:
     - experiment=ablation_cpg
-    - ablation=phase_lead
-    - method=cpg_mod
-    - seed=0
+    - ablation=default
+    - method=cpg
+    - seed=2
     - train.progress_bar=false
   job:
     name: gaitlab
     chdir: false
-    override_dirname: ablation=phase_lead,experiment=ablation_cpg,method=cpg_mod,seed=0,train.progress_bar=false
+    override_dirname: ablation=default,experiment=ablation_cpg,method=cpg,seed=2,train.progress_bar=false
     id: ???
     num: ???
     config_name: config
@@ -152,12 +152,12 @@ hydra:
     choices:
       policy: null
       experiment: ablation_cpg
-      ablation: phase_lead
+      ablation: default
       collect: default
       vae: default
       algo: ppo
       ppo: plain
-      method: cpg_mod
+      method: cpg
       env: plain
       hydra/env: default
       hydra/callbacks: null
@@ -170,7 +170,7 @@ hydra:
       hydra/output: default
   verbose: false
 task: train
-seed: 0
+seed: 2
 env:
   name: plain
   goal_m: 10.0
@@ -240,7 +240,7 @@ env:
     - 6.0
     direction_deg: 90.0
 method:
-  name: cpg_mod
+  name: cpg
   residual_rad: 0.1
   action_mapping: clip
   residual_mapping: code
@@ -257,9 +257,9 @@ cpg:
   - 4.0
   phase_offsets_rad:
   - 0.0
-  - 1.5707963267948966
-  - 3.141592653589793
   - 4.71238898038469
+  - 3.141592653589793
+  - 1.5707963267948966
   init_ranges:
   - - 1.5
     - 5.0
@@ -416,7 +416,7 @@ video:
   overlay: true
   progress_bar: true
 experiment_name: ablation_cpg
-variant: phase_lead
+variant: default
 run_dir: outputs/${env.name}-${method.name}/seed=${seed}
 overwrite: false
 collect:

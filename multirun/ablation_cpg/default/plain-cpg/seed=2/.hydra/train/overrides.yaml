@@ -1,0 +1,5 @@
+- ablation=default
+- method=cpg
+- seed=2
+- experiment=ablation_cpg
+- train.progress_bar=False
