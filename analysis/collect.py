@@ -4,7 +4,10 @@ A run belongs to a table by its config, not by where it lies: Tables 4.3 / 4.5 /
 ``task=train`` runs with ``env.name`` plain / slope / slope and ``ppo.name`` plain / slope /
 slope_small; Table 3.2 is ``task=vae`` runs, one row per ``vae.name``. Runs of one row are
 pooled over seeds only if their configs agree on everything else (see :data:`IGNORED_KEYS`);
-otherwise the row is split and each part is labelled by the keys that differ.
+otherwise the row is split and each part is labelled by the keys that differ. A row holds one
+learning algorithm (``algo.name``: ppo, sac or td3): runs of several algorithms for one table and
+method become rows of their own, labelled by the algorithm ("SAC+CPG+mod"), not by the keys of
+their ``algo`` sections.
 """
 
 from __future__ import annotations
@@ -28,7 +31,20 @@ DEFAULT_ROOTS = (REPO / "multirun",)
 DEFAULT_OUT = REPO / "analysis" / "out"
 
 METHODS = ("direct", "cpg", "cpg_mod")
-METHOD_LABELS = {"direct": "PPO", "cpg": "PPO+CPG", "cpg_mod": "PPO+CPG+mod"}
+ALGOS = ("ppo", "sac", "td3")  # the thesis's PPO first, then the extensions (conf/algo/)
+ALGO_LABELS = {"ppo": "PPO", "sac": "SAC", "td3": "TD3"}
+METHOD_SUFFIXES = {"direct": "", "cpg": "+CPG", "cpg_mod": "+CPG+mod"}
+
+
+def method_label(method: str, algo: str = "ppo") -> str:
+    """The thesis's name of a method trained by ``algo`` ("PPO+CPG+mod", "SAC+CPG"); other
+    keys (VAE rows) as they are."""
+    if method not in METHOD_SUFFIXES:
+        return method
+    return ALGO_LABELS.get(algo, algo.upper()) + METHOD_SUFFIXES[method]
+
+
+METHOD_LABELS = {method: method_label(method) for method in METHODS}
 
 BOOTSTRAP_RESAMPLES = 9999
 BOOTSTRAP_SEED = 20240613  # fixed: the golden test needs identical intervals on every machine
@@ -112,6 +128,10 @@ class Run:
     def seed(self) -> int:
         return int(self.config.get("seed", 0))
 
+    @property
+    def algo(self) -> str:
+        """Learning algorithm (ppo | sac | td3); runs saved before the algo group are ppo."""
+        return str(self.get("algo.name", "ppo"))
 
     def get(self, dotted: str, default: Any = None) -> Any:
         node: Any = self.config
@@ -203,6 +223,8 @@ def comparable_config(run: Run, ignore_sections: Sequence[str] = ()) -> dict[str
     flat["eval.policy"] = run.policy  # a re-evaluation may differ from config.yaml
     flat["eval.model"] = run.model
     ignored_sections = IGNORED_SECTIONS.get(run.task, ())
+    if run.algo == "ppo":  # PPO reads its hyperparameters from ``ppo``; nothing in ``algo`` but the name
+        ignored_sections = (*ignored_sections, "algo")
     # the open-loop gait only matters to task=rollout and to runs that start every episode from it
     if run.get("env.random_cpg_init", True):
         flat = {k: v for k, v in flat.items() if not k.startswith("cpg.rollout_params.")}
@@ -261,6 +283,7 @@ class Group:
     key: str  # method name, or vae.name for Table 3.2
     runs: list[Run]
     split: str = ""  # "key=value, ..." when the row's runs disagreed and were split
+    algo: str = "ppo"  # learning algorithm of every run in the row
 
     @property
     def seeds(self) -> list[int]:
@@ -268,7 +291,7 @@ class Group:
 
     @property
     def label(self) -> str:
-        base = METHOD_LABELS.get(self.key, self.key)
+        base = method_label(self.key, self.algo)
         return f"{base} ({self.split})" if self.split else base
 
     @property
@@ -311,8 +334,9 @@ def _format_value(value: Any) -> str:
     return str(value)
 
 
-def split_by_config(table: str, key: str, members: Sequence[Run]) -> list[Group]:
-    """Split runs into groups whose comparable configs agree; label each by the differing keys."""
+def split_by_config(table: str, key: str, members: Sequence[Run], algo: str = "ppo") -> list[Group]:
+    """Split runs of one algorithm into groups whose comparable configs agree; label each by the
+    differing keys."""
     keys = sorted(set().union(*(run.flat.keys() for run in members)))
     differing = [k for k in keys if len({repr(run.flat.get(k)) for run in members}) > 1]
     buckets: dict[tuple, list[Run]] = {}
@@ -320,14 +344,14 @@ def split_by_config(table: str, key: str, members: Sequence[Run]) -> list[Group]
         buckets.setdefault(tuple(repr(run.flat.get(k)) for k in differing), []).append(run)
     if differing:
         print(
-            f"analysis: {table} {METHOD_LABELS.get(key, key)}: runs differ in {', '.join(differing)}; "
+            f"analysis: {table} {method_label(key, algo)}: runs differ in {', '.join(differing)}; "
             f"not pooled, one row per config",
             file=sys.stderr,
         )
     groups = []
     for bucket in buckets.values():
         split = ", ".join(f"{k}={_format_value(bucket[0].flat.get(k))}" for k in differing)
-        groups.append(Group(table, key, _unique_seeds(table, key, bucket), split))
+        groups.append(Group(table, key, _unique_seeds(table, key, bucket), split, algo))
     return sorted(groups, key=lambda g: g.split)
 
 
@@ -347,7 +371,8 @@ def _unique_seeds(table: str, key: str, bucket: list[Run]) -> list[Run]:
 
 
 def group_runs(all_runs: Iterable[Run], training_only: bool = False) -> dict[str, list[Group]]:
-    """Groups per table key, methods in the thesis's order (VAE rows by name).
+    """Groups per table key, methods in the thesis's order (VAE rows by name), each method's
+    algorithms in the order of :data:`ALGOS`.
 
     ``training_only``: compare configs without ``eval`` (for training curves and sample
     efficiency, where how a run was evaluated does not matter); copies of one training run
@@ -356,18 +381,24 @@ def group_runs(all_runs: Iterable[Run], training_only: bool = False) -> dict[str
     all_runs = [run for run in all_runs if not (training_only and run.evaluation is not None)]
     for run in all_runs:
         run.flat = comparable_config(run, ("eval",) if training_only else ())
-    members: dict[tuple[str, str], list[Run]] = {}
+    members: dict[tuple[str, str, str], list[Run]] = {}
     for run in all_runs:
         table = table_of(run)
         if table is None:
             print(f"analysis: {run.name} matches no thesis table (task={run.task}); left out", file=sys.stderr)
             continue
         key = str(run.get("vae.name")) if table == "table_3_2" else str(run.get("method.name"))
-        members.setdefault((table, key), []).append(run)
-    order = {m: i for i, m in enumerate(METHODS)}
+        members.setdefault((table, key, run.algo), []).append(run)
+    method_order = {m: i for i, m in enumerate(METHODS)}
+    algo_order = {a: i for i, a in enumerate(ALGOS)}
+
+    def row_order(member: tuple[str, str, str]) -> tuple:
+        table, key, algo = member
+        return table, method_order.get(key, 99), key, algo_order.get(algo, 99), algo
+
     grouped: dict[str, list[Group]] = {}
-    for (table, key) in sorted(members, key=lambda tk: (tk[0], order.get(tk[1], 99), tk[1])):
-        grouped.setdefault(table, []).extend(split_by_config(table, key, members[(table, key)]))
+    for table, key, algo in sorted(members, key=row_order):
+        grouped.setdefault(table, []).extend(split_by_config(table, key, members[(table, key, algo)], algo))
     return grouped
 
 
@@ -380,6 +411,20 @@ def first_reward_crossing(run: Run, threshold: float) -> Optional[int]:
         return None
     hit = progress.loc[progress["rollout/ep_rew_mean"] >= threshold, "time/total_timesteps"]
     return int(hit.iloc[0]) if len(hit) else None
+
+
+def first_success_episode(run: Run, threshold: float, window: int) -> Optional[pd.Series]:
+    """The ``train/monitor.csv`` row of the first training episode at which the rolling rate of
+    ``reached_goal`` over the last ``window`` episodes reaches ``threshold``, or None."""
+    if not runs.RunPaths(run.root).monitor.exists():
+        return None
+    monitor = runs.load_monitor(run.root)
+    if monitor.empty:
+        return None
+    monitor = monitor.sort_values("timesteps", kind="stable")
+    rate = monitor["reached_goal"].astype(bool).astype(float).rolling(window, min_periods=window).mean()
+    hit = monitor.loc[rate >= threshold]
+    return hit.iloc[0] if len(hit) else None
 
 
 def reward_curves_over_seeds(group_runs: Sequence[Run]) -> Optional[tuple[np.ndarray, np.ndarray]]:

@@ -1,4 +1,5 @@
-"""Regenerate the thesis's tables (3.2, 4.3, 4.5, 4.7) and a sample-efficiency table from runs.
+"""Regenerate the thesis's tables (3.2, 4.3, 4.5, 4.7), a sample-efficiency table and the extra
+tables (ablations, robustness, algorithm comparison, falls by terrain) from runs.
 
     python analysis/make_tables.py                      # the committed multirun/
     python analysis/make_tables.py multirun outputs --out /tmp/tables
@@ -7,7 +8,9 @@
 Markdown goes to stdout and ``<out>/<table>.md``; the numbers to ``<out>/<table>.csv``. Only
 runs with ``done`` are read. Each row pools the seeds of one method whose configs agree on
 everything but the seed (and bookkeeping keys, see ``collect.IGNORED_KEYS``); runs that
-disagree become separate rows labelled by the differing keys. Statistics:
+disagree become separate rows labelled by the differing keys. Runs of several learning
+algorithms (``algo.name``) become rows of their own ("SAC+CPG+mod"), and the tables gain an
+Algorithm column (markdown and csv) only when they hold more than one. Statistics:
 
 - means (final pose, goal time, lowest VAE loss, timesteps to a threshold): the mean over seeds
   of each seed's value, with a 95 % percentile bootstrap interval over seeds
@@ -23,6 +26,9 @@ Sample efficiency (the thesis argues it but never tabulates it), per seed:
   ``--success-threshold``. Training episodes are shorter than evaluation trials (10 s plain,
   20 s slope, against 40 s), so this is a training-time proxy of the evaluation success rate;
 - simulated hours = timesteps x ``control.action_repeat`` / ``sim.frequency_hz`` (500 Hz) / 3600.
+
+``algorithms.py`` compares algorithms (when a table and method has runs of two or more) and
+``falls.py`` says where failed slope trials end (``--fall-margin``); their notes say how.
 """
 
 from __future__ import annotations
@@ -38,9 +44,12 @@ import pandas as pd
 if __package__ in (None, ""):  # run as a script: make `analysis` importable
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from analysis import ablation, collect, robustness  # noqa: E402
+from analysis import ablation, algorithms, collect, falls, robustness  # noqa: E402
 from analysis.collect import Group, TableSpec  # noqa: E402
-from gaitlab import runs  # noqa: E402
+from analysis.formatting import (  # noqa: E402
+    fmt, fmt_ci, fmt_int, fmt_range, fmt_success, markdown_table, provenance, seeds_text, several_algorithms,
+    without_single_algorithm,
+)
 
 DEFAULT_REWARD_THRESHOLD = 10_000.0  # ~2 m of net forward progress per training episode (5000 per metre)
 DEFAULT_SUCCESS_THRESHOLD = 0.5
@@ -55,38 +64,7 @@ STATS_NOTE = (
 
 
 # ------------------------------------------------------------------------------------------
-# Formatting
-
-
-def fmt(value: Optional[float], digits: int = 2) -> str:
-    """A number with ``digits`` decimals (no "-0.00"), or N/A."""
-    if value is None or (isinstance(value, float) and not math.isfinite(value)):
-        return "N/A"
-    text = f"{value:.{digits}f}"
-    return text[1:] if text.startswith("-") and float(text) == 0 else text
-
-
-def fmt_ci(value: float, low: float, high: float, n: int, digits: int = 2, of: Optional[int] = None) -> str:
-    """``value [low, high]`` over n seeds; no interval below two seeds; ``of``: seeds asked."""
-    if not math.isfinite(value):
-        return "N/A"
-    text = fmt(value, digits)
-    if n >= 2 and math.isfinite(low):
-        text += f" [{fmt(low, digits)}, {fmt(high, digits)}]"
-    if of is not None and n < of:
-        return text + f" ({n}/{of} seeds reached)"
-    return text if n >= 2 else text + " (1 seed)"
-
-
-def fmt_int(value: Optional[float]) -> str:
-    return "N/A" if value is None or not math.isfinite(value) else f"{int(round(value)):,}"
-
-
-def fmt_range(values: Sequence[Optional[int]]) -> str:
-    known = sorted({v for v in values if v is not None})
-    if not known:
-        return "?"
-    return f"{known[0]:,}" if len(known) == 1 else f"{known[0]:,}-{known[-1]:,}"
+# Row helpers (cell formatting: analysis/formatting.py)
 
 
 def timestep_span(group: Group) -> dict[str, Optional[int]]:
@@ -99,22 +77,21 @@ def fmt_span(row: dict[str, Any]) -> str:
     return fmt_range([row["timesteps_min"], row["timesteps_max"]])
 
 
-def markdown_table(headers: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
-    """A GitHub-flavoured markdown table."""
-    lines = ["| " + " | ".join(headers) + " |", "|" + "|".join("---" for _ in headers) + "|"]
-    lines += ["| " + " | ".join(cell.replace("|", "/") for cell in row) + " |" for row in rows]
-    return "\n".join(lines)
+ALGORITHM_NOTE = (
+    "Algorithm: the runs' algo.name, stable-baselines3's PPO (the thesis's algorithm) or SAC / TD3 with the "
+    "hyperparameters of conf/algo/; runs saved before the algo group existed are PPO."
+)
 
 
-def seeds_text(seeds: Sequence[int]) -> str:
-    return ", ".join(str(s) for s in seeds)
-
-
-def provenance(group: Group) -> dict[str, str]:
-    return {
-        "runs": ";".join(run.name for run in group.runs),
-        "commits": ";".join(sorted({run.commit for run in group.runs})),
-    }
+def with_algorithm_column(rows: Sequence[dict[str, Any]], headers: list[str],
+                          body: list[list[str]]) -> tuple[list[str], list[list[str]]]:
+    """Headers and cells with an "Algorithm" column after the first, when the rows hold several
+    algorithms; unchanged otherwise."""
+    if not several_algorithms(rows):
+        return headers, body
+    labels = [collect.ALGO_LABELS.get(r["algo"], r["algo"]) for r in rows]
+    return ([headers[0], "Algorithm", *headers[1:]],
+            [[cells[0], label, *cells[1:]] for cells, label in zip(body, labels)])
 
 
 # ------------------------------------------------------------------------------------------
@@ -140,6 +117,7 @@ def rl_row(group: Group, spec: TableSpec) -> dict[str, Any]:
     return {
         "table": spec.key,
         "method": group.key,
+        "algo": group.algo,
         "label": group.label,
         "split": group.split,
         "policy": group.policy,
@@ -177,21 +155,20 @@ def rl_markdown(spec: TableSpec, rows: list[dict[str, Any]]) -> str:
     for r in rows:
         goal = fmt_ci(r["mean_goal_time_s"], r["mean_goal_time_s_ci_low"], r["mean_goal_time_s_ci_high"],
                       r["seeds_with_success"], of=r["n_seeds"])
-        success = (
-            f"{100 * r['success_rate']:.0f}% ({r['successes']}/{r['trials']}) "
-            f"[{100 * r['success_rate_ci_low']:.0f}%, {100 * r['success_rate_ci_high']:.0f}%]"
-        )
         body.append([
             r["label"], f"{r['policy']}, {r['model']} model", r["seeds"], str(r["trials"]), fmt_span(r),
             fmt_ci(r["mean_final_x_m"], r["mean_final_x_m_ci_low"], r["mean_final_x_m_ci_high"], r["n_seeds"]),
             fmt(r["thesis_mean_final_x_m"]),
             goal, fmt(r["thesis_mean_goal_time_s"]),
-            success, f"{100 * r['thesis_success_rate']:.0f}%",
+            fmt_success(r), f"{100 * r['thesis_success_rate']:.0f}%",
         ])
+    headers, body = with_algorithm_column(rows, headers, body)
     policies = sorted({f"{r['policy']}, {r['model']} model" for r in rows})
     notes = (f"Evaluation policy: {'; '.join(policies)} (deterministic: the Gaussian's mean, SB3's convention; "
              f"stochastic: sampled, as the thesis code's rollout script; expected: E[clip(mu + sigma eps)]; "
              f"best model: the best mean training reward, as the thesis code kept; older runs: final). {STATS_NOTE}")
+    if several_algorithms(rows):
+        notes += f" {ALGORITHM_NOTE} The thesis columns are its PPO numbers, beside every algorithm's row."
     mixed = [r["label"] for r in rows if ";" in r["commits"]]
     if mixed:
         notes += f" Rows pooling runs of several code versions (see the csv's commits): {', '.join(mixed)}."
@@ -280,21 +257,14 @@ def vae_markdown(rows: list[dict[str, Any]]) -> str:
 
 def first_success_crossing(run: collect.Run, threshold: float, window: int) -> Optional[int]:
     """Timesteps of the first training episode where the rolling ``reached_goal`` rate >= threshold."""
-    if not runs.RunPaths(run.root).monitor.exists():
-        return None
-    monitor = runs.load_monitor(run.root)
-    if monitor.empty:
-        return None
-    monitor = monitor.sort_values("timesteps", kind="stable")
-    rate = monitor["reached_goal"].astype(bool).astype(float).rolling(window, min_periods=window).mean()
-    hit = monitor.loc[rate >= threshold, "timesteps"]
-    return int(hit.iloc[0]) if len(hit) else None
+    episode = collect.first_success_episode(run, threshold, window)
+    return None if episode is None else int(episode["timesteps"])
 
 
 def efficiency_row(group: Group, reward: float, success: float, window: int) -> dict[str, Any]:
     """Timesteps and simulated hours to the reward and success thresholds, over seeds."""
     row: dict[str, Any] = {
-        "table": group.table, "method": group.key, "label": group.label, "split": group.split,
+        "table": group.table, "method": group.key, "algo": group.algo, "label": group.label, "split": group.split,
         "seeds": seeds_text(group.seeds), "n_seeds": len(group.runs),
         **timestep_span(group),
         "reward_threshold": reward, "success_threshold": success, "success_window": window,
@@ -343,6 +313,7 @@ def efficiency_markdown(spec: TableSpec, rows: list[dict[str, Any]], reward: flo
                 text += f" [{fmt_int(r[f'{name}_timesteps_ci_low'])}, {fmt_int(r[f'{name}_timesteps_ci_high'])}]"
             cells += [f"{reached}/{n}", text, f"{r[f'{name}_sim_hours']:.3g}"]
         body.append(cells)
+    headers, body = with_algorithm_column(rows, headers, body)
     return "\n\n".join([
         f"### Sample efficiency: {spec.title.split(':')[0]} runs ({spec.env}, ppo={spec.ppo})",
         markdown_table(headers, body),
@@ -364,12 +335,13 @@ EFFICIENCY_NOTE = (
 
 
 def write(out: Path, key: str, markdown: str, rows: Optional[list[dict[str, Any]]]) -> None:
-    """Write ``<key>.md`` and ``<key>.csv`` (a stale csv goes when there are no rows)."""
+    """Write ``<key>.md`` and ``<key>.csv`` (a stale csv goes when there are no rows; the csv has
+    an ``algo`` column only when its rows hold several algorithms)."""
     out.mkdir(parents=True, exist_ok=True)
     (out / f"{key}.md").write_text(markdown + "\n")
     csv = out / f"{key}.csv"
     if rows:
-        pd.DataFrame(rows).to_csv(csv, index=False, float_format="%.6g")
+        pd.DataFrame(without_single_algorithm(rows)).to_csv(csv, index=False, float_format="%.6g")
     elif csv.exists():
         csv.unlink()
 
@@ -379,7 +351,8 @@ def no_runs(title: str, command: str) -> str:
 
 
 def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWARD_THRESHOLD,
-                 success: float = DEFAULT_SUCCESS_THRESHOLD, window: int = DEFAULT_SUCCESS_WINDOW) -> str:
+                 success: float = DEFAULT_SUCCESS_THRESHOLD, window: int = DEFAULT_SUCCESS_WINDOW,
+                 fall_margin_m: float = falls.FALL_MARGIN_M) -> str:
     """Compute every table from the runs under ``roots``, write them to ``out``; returns the markdown."""
     loaded = collect.load_runs(roots)
     grouped = collect.group_runs(loaded)
@@ -397,11 +370,12 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
     write(out, "table_3_2", markdown, rows)
     sections.append(markdown)
 
-    efficiency_sections, efficiency_rows = [], []
+    efficiency_sections, efficiency_rows, evaluated = [], [], []
     for spec in collect.RL_TABLES:
         groups = grouped.get(spec.key, [])
         if groups:
             rows = [rl_row(g, spec) for g in groups]
+            evaluated += list(zip(groups, rows))
             markdown = rl_markdown(spec, rows)
             eff = [efficiency_row(g, reward, success, window) for g in training.get(spec.key, [])]
             efficiency_sections.append(efficiency_markdown(spec, eff, reward, success, window))
@@ -412,7 +386,10 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
         sections.append(markdown)
 
     if efficiency_sections:
-        markdown = "\n\n".join(efficiency_sections + [EFFICIENCY_NOTE.format(window=window)])
+        note = EFFICIENCY_NOTE.format(window=window)
+        if several_algorithms(efficiency_rows):
+            note += f" {ALGORITHM_NOTE}"
+        markdown = "\n\n".join(efficiency_sections + [note])
     else:
         markdown = no_runs("Sample efficiency", "python -m gaitlab --multirun experiment=table_4_3   (or table_4_5, table_4_7)")
     write(out, "sample_efficiency", markdown, efficiency_rows)
@@ -426,6 +403,18 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
     if rows:
         markdown = robustness.robustness_markdown(rows)
         write(out, "robustness", markdown, rows)
+        sections.append(markdown)
+
+    rows = algorithms.algorithm_rows(evaluated, success, window)
+    if rows:
+        markdown = algorithms.algorithms_markdown(rows)
+        write(out, "algorithms", markdown, rows)
+        sections.append(markdown)
+
+    rows = falls.falls_rows([g for groups in grouped.values() for g in groups], fall_margin_m)
+    if rows:
+        markdown = falls.falls_markdown(rows)
+        write(out, "falls_by_terrain", markdown, rows)
         sections.append(markdown)
     return "\n\n".join(sections) + "\n"
 
@@ -442,11 +431,16 @@ def parse_args(argv: Optional[Sequence[str]] = None) -> argparse.Namespace:
                         help="rolling training success rate in [0, 1] (default 0.5)")
     parser.add_argument("--success-window", type=int, default=DEFAULT_SUCCESS_WINDOW,
                         help="training episodes in the rolling success rate (default 100)")
+    parser.add_argument("--fall-margin", type=float, default=falls.FALL_MARGIN_M, metavar="METRES",
+                        help="falls table: distance from a ramp's start or end within which a failed slope trial "
+                             f"counts as ending there (default {falls.FALL_MARGIN_M:g} m)")
     args = parser.parse_args(argv)
     if not 0.0 <= args.success_threshold <= 1.0:
         parser.error("--success-threshold must be in [0, 1]")
     if args.success_window < 1:
         parser.error("--success-window must be >= 1")
+    if not args.fall_margin >= 0:
+        parser.error("--fall-margin must be >= 0 metres")
     return args
 
 
@@ -457,7 +451,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         if not root.exists():
             print(f"analysis: {root} does not exist; no runs from it", file=sys.stderr)
     print(f"analysis: reading finished runs under {', '.join(map(str, args.roots))}", file=sys.stderr)
-    markdown = build_tables(args.roots, args.out, args.reward_threshold, args.success_threshold, args.success_window)
+    markdown = build_tables(args.roots, args.out, args.reward_threshold, args.success_threshold, args.success_window,
+                            args.fall_margin)
     sys.stdout.write(markdown)
     print(f"analysis: tables written to {args.out}", file=sys.stderr)
     return 0

@@ -6,6 +6,8 @@ tests/fixtures/analysis/make_fixture.sh, which also rewrites the expected tables
 
 from __future__ import annotations
 
+import dataclasses
+import json
 import os
 import shutil
 import subprocess
@@ -16,13 +18,14 @@ import pandas as pd
 import pytest
 import yaml
 
-from analysis import collect, make_figures, make_tables
+from analysis import collect, falls, make_figures, make_tables
 
 REPO = Path(__file__).resolve().parents[2]
 FIXTURE = REPO / "tests" / "fixtures" / "analysis"
 RUNS = FIXTURE / "multirun"
 EXPECTED = FIXTURE / "expected"
-FIXTURE_ARGS = ["--reward-threshold", "-140", "--success-threshold", "0.5", "--success-window", "3"]  # = make_fixture.sh
+FIXTURE_ARGS = ["--reward-threshold", "-140", "--success-threshold", "0.5", "--success-window", "3",
+                "--fall-margin", "0.01"]  # = make_fixture.sh
 
 
 def test_tables_reproduce_the_committed_golden_tables_exactly(tmp_path, capsys):
@@ -36,7 +39,8 @@ def test_tables_reproduce_the_committed_golden_tables_exactly(tmp_path, capsys):
 
 
 def test_golden_tables_cover_every_table_and_both_evaluation_policies():
-    for key in ("table_3_2", "table_4_3", "table_4_5", "table_4_7", "sample_efficiency", "ablation_cpg"):
+    for key in ("table_3_2", "table_4_3", "table_4_5", "table_4_7", "sample_efficiency", "ablation_cpg",
+                "falls_by_terrain"):
         assert (EXPECTED / f"{key}.csv").exists(), key
     plain = pd.read_csv(EXPECTED / "table_4_3.csv")
     cpg = plain[plain["method"] == "cpg"]
@@ -170,3 +174,178 @@ def test_robustness_table_sets_each_perturbation_beside_the_nominal_evaluation()
     assert list(push["evaluated_with"]) == ["push=15Ns@90.0deg"] and list(push["policy"]) == ["deterministic"]
     assert set(cpg_mod["seeds"]) == {"0, 1"} and set(cpg_mod["trials"]) == {6}
     assert set(cpg_mod["trained_with"]) == {"none"}
+
+
+# ------------------------------------------------------------------------------------------
+# Several algorithms (issue 14)
+
+
+def _write(path: Path, text: str) -> None:
+    path.write_text(text.lstrip())
+
+
+def _sac_copy(source: str, target: Path, trials: str, monitor: str, timesteps: int, seconds: float) -> Path:
+    """A copy of a fixture run relabelled as SAC, with hand-written trials, training episodes and timing."""
+    run = _copy_run(source, target)
+    _edit_config(run, "algo.name", "sac")
+    _write(run / "eval" / "trials.csv", trials)
+    _write(run / "train" / "monitor.csv", monitor)
+    meta = json.loads((run / "meta.json").read_text())
+    meta.update(timesteps_done=timesteps, train_seconds=seconds)
+    (run / "meta.json").write_text(json.dumps(meta))
+    return run
+
+
+TRIALS_HEADER = "trial,seed,final_x_m,final_y_m,reached_goal,goal_time_s,fell,duration_s,return,cost_of_transport\n"
+MONITOR_HEADER = "r,l,t,timesteps,x_m,reached_goal,fell\n"
+
+
+@pytest.fixture
+def ppo_and_sac(tmp_path: Path) -> Path:
+    """Table 4.3 PPO+CPG+mod (the fixture's seeds 0 and 1) beside two hand-made SAC+CPG+mod seeds."""
+    for seed in (0, 1):
+        _copy_run(f"table_4_3/plain-cpg_mod/seed={seed}", tmp_path / "ppo" / f"seed={seed}")
+    _sac_copy("table_4_3/plain-cpg_mod/seed=0", tmp_path / "sac" / "seed=0",
+              TRIALS_HEADER + "0,1000000,10.0,0.1,True,20.0,False,20.0,1.0,1.0\n"
+                              "1,1000001,4.0,0.1,False,,True,8.0,1.0,1.0\n",
+              MONITOR_HEADER + "1,100,10.0,1000,0.5,False,True\n1,100,20.0,2000,10.0,True,False\n"
+                               "1,100,30.0,3000,10.0,True,False\n",
+              timesteps=4000, seconds=40.0)
+    _sac_copy("table_4_3/plain-cpg_mod/seed=1", tmp_path / "sac" / "seed=1",
+              TRIALS_HEADER + "0,1000000,10.0,0.1,True,30.0,False,30.0,1.0,1.0\n"
+                              "1,1000001,10.0,0.1,True,40.0,False,40.0,1.0,1.0\n"
+                              "2,1000002,4.0,0.1,False,,True,8.0,1.0,1.0\n",
+              MONITOR_HEADER + "1,100,15.0,1000,0.5,False,True\n1,100,30.0,2000,0.5,False,True\n"
+                               "1,100,45.0,3000,10.0,True,False\n1,100,60.0,4000,10.0,True,False\n",
+              timesteps=6000, seconds=30.0)
+    return tmp_path
+
+
+def test_runs_of_two_algorithms_get_an_algorithm_column_and_rows_of_their_own(ppo_and_sac):
+    out = ppo_and_sac / "out"
+    make_tables.main([str(ppo_and_sac), "--out", str(out), "--success-threshold", "0.5", "--success-window", "2"])
+    rows = pd.read_csv(out / "table_4_3.csv")
+    assert list(zip(rows["algo"], rows["label"], rows["n_seeds"])) == [("ppo", "PPO+CPG+mod", 2),
+                                                                       ("sac", "SAC+CPG+mod", 2)]
+    assert rows["split"].isna().all()  # labelled by the algorithm, not by the keys of the algo sections
+    sac = rows[rows["algo"] == "sac"].iloc[0]
+    assert (sac["trials"], sac["successes"]) == (5, 3)
+    assert sac["mean_final_x_m"] == pytest.approx((7.0 + 8.0) / 2)  # seed means (10+4)/2 and (10+10+4)/3
+    assert sac["mean_goal_time_s"] == pytest.approx((20.0 + 35.0) / 2)
+    assert "| Method | Algorithm | Eval policy |" in (out / "table_4_3.md").read_text()
+    assert "| SAC+CPG+mod | SAC | deterministic, best model |" in (out / "table_4_3.md").read_text()
+    assert "| Method | Algorithm | Seeds |" in (out / "sample_efficiency.md").read_text()
+    assert set(pd.read_csv(out / "sample_efficiency.csv")["algo"]) == {"ppo", "sac"}
+
+
+def test_algorithm_comparison_adds_training_cost_to_the_evaluation_numbers(ppo_and_sac):
+    out = ppo_and_sac / "out"
+    make_tables.main([str(ppo_and_sac), "--out", str(out), "--success-threshold", "0.5", "--success-window", "2"])
+    rows = pd.read_csv(out / "algorithms.csv")
+    assert list(rows["algo"]) == ["ppo", "sac"] and set(rows["env"]) == {"plain"}
+    sac = rows[rows["algo"] == "sac"].iloc[0]
+    assert sac["success_rate"] == pytest.approx(3 / 5)
+    # Wilson, z = 1.96: (0.6 + z^2/10) / (1 + z^2/5) -+ z sqrt(0.6 * 0.4 / 5 + z^2/100) / (1 + z^2/5)
+    assert (sac["success_rate_ci_low"], sac["success_rate_ci_high"]) == pytest.approx((0.2307, 0.8824), abs=1e-4)
+    assert sac["mean_final_x_m"] == pytest.approx(7.5) and sac["mean_goal_time_s"] == pytest.approx(27.5)
+    # rolling reached_goal rate over 2 episodes first reaches 0.5 at 2000 steps / 20 s (seed 0), 3000 / 45 s (seed 1)
+    assert sac["success_per_seed"] == "2000;3000" and sac["success_seeds_reached"] == 2
+    assert sac["success_timesteps"] == pytest.approx(2500) and sac["success_wall_clock_s"] == pytest.approx(32.5)
+    assert sac["steps_per_s"] == pytest.approx((4000 / 40 + 6000 / 30) / 2)
+    markdown = (out / "algorithms.md").read_text()
+    assert "| table_4_3 | plain | SAC+CPG+mod | SAC | deterministic, best model | 0, 1 | 5 | 60% (3/5)" in markdown
+    assert "| 2/2 | 2,500 | 32 | 150 |" in markdown  # 32.5 s rounds half to even
+
+
+def test_only_ppo_runs_write_no_algorithm_table(tmp_path):
+    make_tables.main([str(RUNS), "--out", str(tmp_path), *FIXTURE_ARGS])
+    assert not (tmp_path / "algorithms.md").exists()
+    assert "algo" not in pd.read_csv(tmp_path / "table_4_3.csv").columns
+
+
+def test_off_policy_hyperparameters_split_rows_and_ppos_unread_algo_keys_do_not(ppo_and_sac):
+    _edit_config(ppo_and_sac / "sac" / "seed=1", "algo.learning_rate", 0.0003)
+    _edit_config(ppo_and_sac / "ppo" / "seed=1", "algo.learning_rate", 0.0003)  # PPO reads ppo.*, not algo.*
+    groups = collect.group_runs(collect.load_runs([ppo_and_sac]))["table_4_3"]
+    assert [(g.label, len(g.runs)) for g in groups] == [
+        ("PPO+CPG+mod", 2), ("SAC+CPG+mod (algo.learning_rate=0.0003)", 1),
+        ("SAC+CPG+mod (algo.learning_rate=0.00073)", 1)]
+
+
+# ------------------------------------------------------------------------------------------
+# Falls by terrain (slope reproduction)
+
+
+def _trace(xs, kinds, dt_s: float = 0.002) -> pd.DataFrame:
+    return pd.DataFrame({"t_s": [dt_s * (i + 1) for i in range(len(xs))], "x_m": xs, "terrain": kinds})
+
+
+def _walk(x_end: float, ramp=(2.0, 4.0), step: float = 0.01) -> pd.DataFrame:
+    """A trace walking from x = 0 to ``x_end`` over flat ground with one ramp on ``ramp``."""
+    xs = [round(step * i, 6) for i in range(int(round(x_end / step)) + 1)]
+    return _trace(xs, ["ramp" if ramp[0] <= x < ramp[1] else "flat" for x in xs])
+
+
+def test_trace_changes_are_the_terrain_changes_the_walk_crossed():
+    changes = falls.trace_changes(_walk(5.0))
+    assert [(c.lower, c.upper) for c in changes] == [("flat", "ramp"), ("ramp", "flat")]
+    assert [c.x_m for c in changes] == pytest.approx([1.995, 3.995])
+    back = _trace([2.05, 2.01, 1.99, 1.95], ["ramp", "ramp", "flat", "flat"])  # walking backwards off a ramp
+    assert [(c.x_m, c.lower, c.upper) for c in falls.trace_changes(back)] == [(pytest.approx(2.0), "flat", "ramp")]
+
+
+@pytest.mark.parametrize("x_m, place", [
+    (1.0, "start pad"), (1.7, "ramp start"), (2.3, "ramp start"), (3.0, "ramp middle"),
+    (3.6, "ramp end"), (4.4, "ramp end"), (4.8, "platform"),
+])
+def test_failed_trial_is_placed_by_the_nearest_terrain_change(x_m, place):
+    assert falls.place_of(x_m, falls.trace_changes(_walk(5.0))) == place
+
+
+def test_fall_margin_is_a_parameter_and_a_trace_that_stops_on_a_ramp_has_no_ramp_end():
+    stopped = falls.trace_changes(_walk(3.8))  # fell on the ramp, 0.2 m before its end: the trace never saw it
+    assert falls.place_of(3.8, stopped) == "ramp middle"
+    assert falls.place_of(2.3, stopped, margin_m=0.2) == "ramp middle"
+    assert falls.place_of(2.3, stopped, margin_m=0.4) == "ramp start"
+
+
+def test_regenerated_slope_path_is_the_one_the_evaluation_env_walked():
+    from gaitlab.config import load_config
+    from gaitlab.envs.locomotion import LocomotionEnv
+
+    # randomised ramp pitches: other pitches, the same segment lengths
+    cfg = load_config(["env=slope", "env.vision=false", "method=cpg", "env.randomize.ramp_pitch_deg=[1.0,2.0]"])
+    saved_terrain = dataclasses.asdict(cfg.env.terrain)
+    env = LocomotionEnv(cfg, evaluation=True)
+    try:
+        for seed in (1_000_000, 1_000_007):
+            env.reset(seed=seed)
+            regenerated = falls.regenerated_path(saved_terrain, seed)
+            assert falls.path_changes(env.segments) == falls.path_changes(regenerated)
+            assert 1.0 <= env.segments[1].pitch_deg <= 2.0 and 5.0 <= regenerated[1].pitch_deg <= 10.0
+            assert len(falls.path_changes(regenerated)) >= 4
+    finally:
+        env.close()
+
+
+def test_golden_falls_table_places_every_failed_trial_on_a_path_its_trace_confirms():
+    rows = pd.read_csv(EXPECTED / "falls_by_terrain.csv")
+    assert set(rows["table"]) == {"table_4_5", "table_4_7"}
+    places = ["start_pad", "ramp_start", "ramp_middle", "ramp_end", "platform"]
+    assert (rows[places].sum(axis=1) == rows["failed"]).all() and (rows["unplaced"] == 0).all()
+    assert rows["traces_checked"].sum() == 2 and rows["traces_disagreeing"].sum() == 0  # the two cpg_mod traces
+    # plain PPO+CPG ends 0.025-0.034 m out, on the first 3 cm ramp [0.005, 0.035) within 1 cm of its end
+    assert (rows.loc[rows["method"] == "cpg", "ramp_end"] == rows.loc[rows["method"] == "cpg", "failed"]).all()
+
+
+def test_a_trace_that_disagrees_with_the_regenerated_path_places_only_its_own_trial(tmp_path):
+    run = _copy_run("table_4_5/slope-cpg_mod/seed=0", tmp_path / "slope-cpg_mod" / "seed=0")
+    trace = _walk(4.3)  # a 2-4 m ramp: not the fixture's 3 cm segments
+    trace.to_csv(run / "eval" / "trace.csv", index=False)
+    last_t = float(trace["t_s"].iloc[-1])
+    _write(run / "eval" / "trials.csv", TRIALS_HEADER + f"0,1000000,1.0,0.0,False,,True,1.0,1.0,1.0\n"
+                                                        f"1,1000001,4.3,0.0,False,,True,{last_t},1.0,1.0\n"
+                                                        f"2,1000002,10.0,0.0,True,30.0,False,30.0,1.0,1.0\n")
+    [loaded] = collect.load_runs([tmp_path])
+    placed = falls.run_places(loaded)
+    assert (placed.trials, placed.places, placed.fell, placed.checked) == (3, ["unplaced", "ramp end"], 2, False)
