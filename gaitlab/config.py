@@ -240,6 +240,9 @@ class EnvConfig:
     # Clip raw observations to Table 3.4 (gaitlab's first version). The thesis code does not:
     # VecNormalize's +-10 sigma clip is all that bounds them (DESIGN §4.12).
     clip_observations: bool = False
+    # Report the training time limit as a termination (the thesis code's gym-era `done`, so PPO
+    # does not bootstrap past it) instead of a gymnasium truncation. Evaluation is unaffected.
+    time_limit_terminal: bool = False
     vision: bool = False
     latent_dim: int = 16
     latent_every_steps: int = 50
@@ -504,6 +507,15 @@ class TrainConfig:
     # Keep best_model.zip + best_vecnormalize.pkl whenever SB3's mean reward of the last 100
     # training episodes, checked once per rollout, beats the best so far (the thesis code's).
     save_best: bool = True
+    # Training clips: every video_every timesteps (null: off), at the next rollout boundary, a
+    # deterministic rollout of the current policy, video_seconds long at most, rendered with the
+    # video.* chase camera and overlay at this small size to train/clips/step_<timesteps>.gif
+    # and to tensorboard (image rollout/clip). They do not change training.
+    video_every: Optional[int] = None
+    video_seconds: float = 5.0
+    video_fps: int = 15
+    video_width_px: int = 320
+    video_height_px: int = 180
 
     def __post_init__(self) -> None:
         if self.total_timesteps is not None:
@@ -519,6 +531,13 @@ class TrainConfig:
         _require(self.torch_threads > 0, "train.torch_threads", "must be positive")
         _require(self.update_threads > 0, "train.update_threads", "must be positive")
         _require(self.worker_spin_ms >= 0, "train.worker_spin_ms", "must be >= 0 (0: workers block at once)")
+        if self.video_every is not None:
+            _require(self.video_every > 0, "train.video_every",
+                     f"must be positive (timesteps between training clips) or null (no clips), got {self.video_every}")
+        _require(self.video_seconds > 0, "train.video_seconds", f"must be positive (clip length), got {self.video_seconds}")
+        _require(0 < self.video_fps <= 120, "train.video_fps", f"must be in (0, 120], got {self.video_fps}")
+        for key, size in (("train.video_width_px", self.video_width_px), ("train.video_height_px", self.video_height_px)):
+            _require(size >= 64 and size % 2 == 0, key, f"must be even and at least 64 (as video.*), got {size}")
 
 
 @dataclass

@@ -71,6 +71,7 @@ class LocomotionEnv(gym.Env):
         self.latent_source = latent_source if env_cfg.vision else None
 
         self.clip_observations = env_cfg.clip_observations
+        self.time_limit_terminal = env_cfg.time_limit_terminal and not evaluation
         self._init_low, self._init_high = cpg_init_bounds(cfg)
         cpg_low, cpg_high = CPG_OBS_LOW.copy(), CPG_OBS_HIGH.copy()
         if not self.clip_observations:  # the declared Box must hold every start gait
@@ -178,6 +179,8 @@ class LocomotionEnv(gym.Env):
             off_path = env_cfg.corridor_half_width_m is not None and abs(y) > env_cfg.corridor_half_width_m
             terminated = bool(reached_goal or fell or backward or off_path)
             truncated = bool(not terminated and self._step >= self.max_steps)
+            if truncated and self.time_limit_terminal:
+                terminated, truncated = True, False
 
             terms = step_reward(
                 env_cfg.reward,

@@ -185,6 +185,22 @@ def test_time_limit_truncates_at_the_configured_steps(make_env):
     assert truncated and not terminated and steps == 50
 
 
+def test_time_limit_terminal_ends_training_episodes_as_terminations_only(make_env):
+    """env.time_limit_terminal: the code's gym `done` at 10 s (no bootstrap); evaluation keeps 40 s."""
+    overrides = ("env.time_limit_s=0.1", "env.max_tilt_rad=3.0", "env.max_backward_m=100",
+                 "env.time_limit_terminal=true")
+    env = make_env("plain", "cpg", *overrides)
+    env.reset(seed=0)
+    rewards, terminated, truncated = [], False, False
+    while not (truncated or terminated):
+        _, reward, terminated, truncated, info = env.step(np.zeros(7, dtype=np.float32))
+        rewards.append(reward)
+    assert terminated and not truncated and len(rewards) == 50
+    assert not info["fell"] and not info["reached_goal"]
+    assert rewards[-1] == pytest.approx(0.0)  # Eq 3.3 at t = t_max: -1000 + 1000 * t/t_max
+    assert not make_env("plain", "cpg", *overrides, evaluation=True).time_limit_terminal
+
+
 def test_evaluation_mode_allows_forty_seconds(make_env):
     assert make_env("plain", "cpg", evaluation=True).max_steps == 20000
     assert make_env("plain", "cpg").max_steps == 5000
