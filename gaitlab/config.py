@@ -32,6 +32,7 @@ EVAL_MODELS = ("best", "final")
 # a run may resume under other values, and analysis pools runs that differ in them.
 EXECUTION_ONLY_KEYS = (
     "train.progress_bar", "train.checkpoint_every", "train.worker_spin_ms", "train.update_threads", "train.save_best",
+    "train.video_every", "train.video_seconds", "train.video_fps", "train.video_width_px", "train.video_height_px",
 )
 
 

@@ -13,21 +13,23 @@ import dataclasses
 import math
 from collections import deque
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 import pybullet as p
 import torch
 from PIL import Image, ImageDraw
+from stable_baselines3.common.vec_env import VecNormalize
 from tqdm import tqdm
 
 from gaitlab.config import Config, ConfigError
 from gaitlab.envs.locomotion import LocomotionEnv
-from gaitlab.learn.evaluate import action_fn, load_policy, load_run_config, resolve_model_choice
+from gaitlab.learn.evaluate import ActionFn, action_fn, load_policy, load_run_config, resolve_model_choice
 from gaitlab.runs import RunPaths
 
 MACRO_BLOCK_PX = 2  # frames stay at the requested size (even sizes suit yuv420p)
 SPEED_WINDOW_S = 0.5  # the overlay's speed: forward displacement over the last half second
+FIELD_GAP = "   "  # between the overlay's fields; a line too wide for the frame wraps there
 
 
 def chase_view(target_m: np.ndarray, cfg: Any) -> tuple[list[float], list[float]]:
@@ -51,10 +53,24 @@ def render_frame(client: int, target_m: np.ndarray, cfg: Any) -> np.ndarray:
     return np.ascontiguousarray(frame[:, :, :3])
 
 
+def _wrap(draw: ImageDraw.ImageDraw, line: str, width_px: float) -> list[str]:
+    """``line`` split at its three-space field gaps into lines at most ``width_px`` wide."""
+    fields = line.split(FIELD_GAP)
+    wrapped = [fields[0]]
+    for text in fields[1:]:
+        joined = wrapped[-1] + FIELD_GAP + text
+        if draw.textlength(joined) <= width_px:
+            wrapped[-1] = joined
+        else:
+            wrapped.append(text)
+    return wrapped
+
+
 def overlay_text(frame: np.ndarray, lines: list[str]) -> np.ndarray:
-    """``frame`` with ``lines`` written top left on a translucent dark box."""
+    """``frame`` with ``lines`` written top left on a translucent dark box (wrapped to fit small frames)."""
     image = Image.fromarray(frame)
     draw = ImageDraw.Draw(image, "RGBA")
+    lines = [part for line in lines for part in _wrap(draw, line, frame.shape[1] - 20)]
     height = 14 * len(lines) + 8
     width = max(draw.textlength(line) for line in lines) + 12
     draw.rectangle([4, 4, 4 + width, 4 + height], fill=(0, 0, 0, 140))
@@ -76,9 +92,58 @@ def open_writer(path: Path, cfg: Any):
 
     path.parent.mkdir(parents=True, exist_ok=True)
     if cfg.format == "gif":
-        return imageio.get_writer(path, mode="I", duration=1000.0 / cfg.fps, loop=0)
+        # GIF delays are whole centiseconds and Pillow truncates: round to the nearest instead
+        return imageio.get_writer(path, mode="I", duration=10.0 * max(1, round(100.0 / cfg.fps)), loop=0)
     return imageio.get_writer(path, fps=cfg.fps, codec="libx264", quality=7, pixelformat="yuv420p",
                               macro_block_size=MACRO_BLOCK_PX, ffmpeg_log_level="error")
+
+
+def render_rollout(env: LocomotionEnv, act: ActionFn, normalizer: VecNormalize, seed: int, camera: Any, title: str,
+                   emit: Callable[[np.ndarray], None]) -> tuple[int, dict[str, Any]]:
+    """Play one episode of ``env`` from ``reset(seed=seed)`` under ``act`` and hand ``emit`` a chase-camera
+    frame every 1/``camera.fps`` s of simulated time (with the overlay if ``camera.overlay``), the first at
+    t = 0 and the last when the episode ends; returns (frames emitted, the last step's info)."""
+    frames, frame_dt = 0, 1.0 / camera.fps
+    torch.manual_seed(seed)  # as evaluate.run_trial: the stochastic policy draws the same noise
+    obs, info = env.reset(seed=seed)
+    history: deque[tuple[float, float]] = deque()
+    terminated = truncated = False
+    next_frame_s = 0.0
+    while True:
+        if info["t_s"] + 1e-9 >= next_frame_s:
+            history.append((info["t_s"], info["x_m"]))
+            while history[0][0] < info["t_s"] - SPEED_WINDOW_S:
+                history.popleft()
+            span = history[-1][0] - history[0][0]
+            speed = (history[-1][1] - history[0][1]) / span if span > 0 else 0.0
+            frame = render_frame(env.client, env.robot.state.position_m.copy(), camera)
+            if camera.overlay:
+                freq = f"{info['cpg_params'][0]:.2f} Hz" if info["cpg_params"] is not None else "n/a (direct)"
+                status = FIELD_GAP.join([f"t {info['t_s']:5.2f} s", f"x {info['x_m']:5.2f} m", f"v {speed:4.2f} m/s",
+                                         f"CPG f {freq}", f"terrain {info['terrain']}"])
+                frame = overlay_text(frame, [title, status])
+            emit(frame)
+            frames += 1
+            next_frame_s += frame_dt
+        if terminated or truncated:
+            return frames, info
+        obs, _, terminated, truncated, info = env.step(act(normalizer.normalize_obs(obs)))
+
+
+def write_rollout(path: Path, env: LocomotionEnv, act: ActionFn, normalizer: VecNormalize, seed: int, camera: Any,
+                  title: str, on_frame: Callable[[], Any] = lambda: None) -> tuple[int, dict[str, Any]]:
+    """:func:`render_rollout` into the MP4 or GIF ``path`` (``camera.format``, ``camera.fps``), calling
+    ``on_frame`` after each frame; returns (frames written, the last step's info)."""
+    writer = open_writer(path, camera)
+
+    def emit(frame: np.ndarray) -> None:
+        writer.append_data(frame)
+        on_frame()
+
+    try:
+        return render_rollout(env, act, normalizer, seed, camera, title, emit)
+    finally:
+        writer.close()
 
 
 def record(cfg: Config, root: Path) -> dict[str, Any]:
@@ -100,40 +165,14 @@ def record(cfg: Config, root: Path) -> dict[str, Any]:
     act = action_fn(model, cfg.video.policy)
     seed = cfg.eval.seed_base + cfg.video.trial
     path = video_path(cfg, root)
-    writer = open_writer(path, cfg.video)
     title = f"{run_cfg.env.name}-{run_cfg.method.name} seed={run_cfg.seed} | trial {cfg.video.trial} | " \
             f"{cfg.video.policy} policy, {model_choice} model"
-    frames, frame_dt = 0, 1.0 / cfg.video.fps
     progress = tqdm(total=int(round(limit * cfg.video.fps)) + 1, desc="rendering", unit="frame",
                     disable=not cfg.video.progress_bar)
     try:
-        torch.manual_seed(seed)  # as evaluate.run_trial: the stochastic policy draws the same noise
-        obs, info = env.reset(seed=seed)
-        history: deque[tuple[float, float]] = deque()
-        terminated = truncated = False
-        next_frame_s = 0.0
-        while True:
-            if info["t_s"] + 1e-9 >= next_frame_s:
-                history.append((info["t_s"], info["x_m"]))
-                while history[0][0] < info["t_s"] - SPEED_WINDOW_S:
-                    history.popleft()
-                span = history[-1][0] - history[0][0]
-                speed = (history[-1][1] - history[0][1]) / span if span > 0 else 0.0
-                frame = render_frame(env.client, env.robot.state.position_m.copy(), cfg.video)
-                if cfg.video.overlay:
-                    freq = f"{info['cpg_params'][0]:.2f} Hz" if info["cpg_params"] is not None else "n/a (direct)"
-                    frame = overlay_text(frame, [title, f"t {info['t_s']:5.2f} s   x {info['x_m']:5.2f} m   "
-                                                        f"v {speed:4.2f} m/s   CPG f {freq}   terrain {info['terrain']}"])
-                writer.append_data(frame)
-                frames += 1
-                progress.update()
-                next_frame_s += frame_dt
-            if terminated or truncated:
-                break
-            obs, _, terminated, truncated, info = env.step(act(normalizer.normalize_obs(obs)))
+        frames, info = write_rollout(path, env, act, normalizer, seed, cfg.video, title, on_frame=progress.update)
     finally:
         progress.close()
-        writer.close()
         env.close()
     return {"video": str(path), "frames": frames, "seconds": round(frames / cfg.video.fps, 3),
             "final_x_m": round(info["x_m"], 4), "reached_goal": bool(info["reached_goal"]), "fell": bool(info["fell"])}
@@ -149,4 +188,5 @@ def run_video(cfg: Config) -> dict[str, Any]:
     return record(cfg, root)
 
 
-__all__ = ["record", "run_video", "video_path", "render_frame", "chase_view", "overlay_text"]
+__all__ = ["record", "run_video", "video_path", "render_frame", "render_rollout", "write_rollout", "chase_view",
+           "overlay_text", "open_writer"]

@@ -27,13 +27,15 @@ from gaitlab.learn.algorithms import Model, algorithm_class, build_model, discou
 from gaitlab.learn.callbacks import (
     AppendingCSVWriter, BestModel, EpisodeLog, RolloutCheckpoint, StopOnSignal, UpdateThreads, replay_buffer_path,
 )
+from gaitlab.learn.clips import TrainingClips
 from gaitlab.learn.vec_env import make_vec_env
 from gaitlab.runs import RunPaths, is_done, latest_checkpoint, now_iso, provenance, read_meta, update_meta
 
 # Keys that may differ between the first launch of a run and its resumption.
 # A budget may grow on resume (extending an unfinished run); everything that shapes learning must match.
+# Training clips (train.video_*, drawn with video.*) only watch the policy.
 RESUMABLE_DIFFERENCES = (
-    "task", "overwrite", "run_dir", "eval", "rollout", "bench",
+    "task", "overwrite", "run_dir", "eval", "rollout", "bench", "video",
     "train.total_timesteps", "ppo.total_timesteps", *EXECUTION_ONLY_KEYS,
 )
 RUN_FILES = ("config.yaml", "meta.json", "train", "tb", "checkpoints", "model.zip", "vecnormalize.pkl",
@@ -254,6 +256,8 @@ def train(cfg: Config, root: Path) -> Path:
     if cfg.train.save_best:
         best_so_far = (meta.get("best_model") or {}).get("ep_rew_mean") if (checkpoint and paths.best_model.exists()) else None
         callbacks.insert(1, BestModel(paths, best_so_far, check_every=cfg.ppo.n_steps))
+    if cfg.train.video_every is not None:  # after UpdateThreads: clips render with the rollout's torch threads
+        callbacks.append(TrainingClips(cfg, paths.progress.parent / "clips"))
     start_steps, start_time = model.num_timesteps, time.monotonic()
     try:
         with StopOnSignal(saver):
