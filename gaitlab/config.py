@@ -26,6 +26,7 @@ VEC_ENVS = ("dummy", "subproc")
 ALGOS = ("ppo", "sac", "td3")
 ACTION_MAPPINGS = ("clip", "affine")
 RESIDUAL_MAPPINGS = ("code", "centred")
+START_POSES = ("pattern", "stand")
 EVAL_POLICIES = ("deterministic", "stochastic", "expected")
 EVAL_MODELS = ("best", "final")
 # Keys that change how a training run is executed (speed, logging), never its numbers:
@@ -244,6 +245,9 @@ class EnvConfig:
     # Report the training time limit as a termination (the thesis code's gym-era `done`, so PPO
     # does not bootstrap past it) instead of a gymnasium truncation. Evaluation is unaffected.
     time_limit_terminal: bool = False
+    # Where an episode starts: `pattern` (gaitlab's first version: joints at the CPG's first
+    # targets, base at 0.48 m) or `stand` (the thesis code's: hips 0, knees -0.7, base 0.47 m).
+    start_pose: str = "pattern"
     vision: bool = False
     latent_dim: int = 16
     latent_every_steps: int = 50
@@ -264,6 +268,8 @@ class EnvConfig:
         if self.corridor_half_width_m is not None:
             _require(self.corridor_half_width_m > 0, "env.corridor_half_width_m", "must be positive or null")
         _require(self.latent_dim > 0, "env.latent_dim", "must be positive (thesis: 16)")
+        _require(self.start_pose in START_POSES, "env.start_pose",
+                 f"unknown {self.start_pose!r}; choose one of {START_POSES}")
         _require(self.latent_every_steps > 0, "env.latent_every_steps", "must be positive (thesis: 50)")
 
 

@@ -22,7 +22,7 @@ from gaitlab.envs.actions import make_action_model
 from gaitlab.envs.noise import ActuationDelay, SensorNoise, draw_randomization
 from gaitlab.envs.rewards import step_reward
 from gaitlab.sim import disturbances, terrain, world
-from gaitlab.sim.robot import MOTOR_NAMES, SPAWN_HEIGHT_M, Laikago, RobotState
+from gaitlab.sim.robot import CODE_START_HEIGHT_M, CODE_START_POSE_RAD, MOTOR_NAMES, SPAWN_HEIGHT_M, Laikago, RobotState
 
 # (client id, robot state) -> latent vector of size env.latent_dim
 LatentSource = Callable[[int, RobotState], np.ndarray]
@@ -136,7 +136,11 @@ class LocomotionEnv(gym.Env):
             else:
                 params = cpg.as_param_array(self.cfg.cpg.rollout_params)
         self._motor_targets[:] = self.actions.reset(params)
-        start_z = SPAWN_HEIGHT_M + terrain.height_at(self.segments, 0.0)
+        if env_cfg.start_pose == "stand":  # the thesis code's start; the first step commands the gait
+            self._motor_targets[:] = CODE_START_POSE_RAD
+            start_z = CODE_START_HEIGHT_M + terrain.height_at(self.segments, 0.0)
+        else:
+            start_z = SPAWN_HEIGHT_M + terrain.height_at(self.segments, 0.0)
         self.robot.reset((0.0, 0.0, start_z), self._motor_targets)
         self._apply_episode_physics()
         self._step = 0

@@ -31,6 +31,10 @@ MOTOR_JOINTS = HIP_JOINTS + KNEE_JOINTS
 MOTOR_NAMES = tuple(f"hip_{leg}" for leg in LEG_ORDER) + tuple(f"knee_{leg}" for leg in LEG_ORDER)
 # A stable stand in URDF space (DESIGN §4.8): hip ~0, knee flexed.
 STAND_POSE_RAD = np.array([0.0] * 4 + [-0.75] * 4)
+# The thesis code's start (env.start_pose=stand): hips 0, knees -0.7, its laikago_toes.urdf base
+# at z = 0.44, whose origin sits 3 cm below this URDF's (at the hips, not the base's centre of mass).
+CODE_START_POSE_RAD = np.array([0.0] * 4 + [-0.7] * 4)
+CODE_START_HEIGHT_M = 0.47
 
 
 @dataclass

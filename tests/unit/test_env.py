@@ -201,6 +201,18 @@ def test_time_limit_terminal_ends_training_episodes_as_terminations_only(make_en
     assert not make_env("plain", "cpg", *overrides, evaluation=True).time_limit_terminal
 
 
+def test_start_pose_stand_is_the_thesis_codes_start(make_env):
+    """env.start_pose=stand: hips 0, knees -0.7 (URDF), base at 0.47 m; the default starts at the gait."""
+    obs, info = make_env("plain", "cpg", "env.start_pose=stand").reset(seed=3)
+    assert np.allclose(obs[4:12], [0.0] * 4 + [-0.7] * 4, atol=1e-6) and info["z_m"] == pytest.approx(0.47)
+    env = make_env("plain", "cpg")
+    obs, info = env.reset(seed=3)
+    assert np.allclose(obs[4:12], env.unwrapped._motor_targets, atol=1e-6) and info["z_m"] == pytest.approx(0.48)
+    assert not np.allclose(obs[4:8], 0.0)  # the start gait's hip targets
+    with pytest.raises(ConfigError, match="env.start_pose"):
+        load_config(["env.start_pose=crouch"])
+
+
 def test_evaluation_mode_allows_forty_seconds(make_env):
     assert make_env("plain", "cpg", evaluation=True).max_steps == 20000
     assert make_env("plain", "cpg").max_steps == 5000
