@@ -1,0 +1,7 @@
+- ablation=angular_code
+- method=cpg
+- seed=0
+- experiment=ablation_cpg
+- env.time_limit_terminal=True
+- variant=code_reward_done
+- train.progress_bar=False
