@@ -1,0 +1,120 @@
+"""Run the thesis author's trained PPO+CPG policy in gaitlab's plain env: does it walk here?
+
+The author committed the policy behind Table 4.3's PPO+CPG row (IgnacioDassori/Quadruped,
+d6d5d8d, ``results/cpg_plainEnv/plain_hyperparameters_try3/best_model.zip`` and
+``vec_normalize.pkl``). Its observations follow the code's layout and frames (laikago_toes.urdf
+rotated to face +y; Euler angles of that frame, world-frame angular rates, joints leg by leg,
+the FR leg's phase, then the seven filtered CPG parameters), and its actions are the code's,
+which are gaitlab's ``method.action_mapping=clip``. This script builds that observation from
+gaitlab's pybullet state, so the same policy drives gaitlab's robot. If it walks here as it
+walks in the code's own env, gaitlab's physics and action path are equivalent to the code's,
+and a gap in learning lies in what the learner is given (reward, starts, env count), not in
+the robot.
+
+    python analysis/reference/thesis_policy_in_gaitlab.py --model <dir>/best_model.zip \\
+        --vecnormalize <dir>/vec_normalize.pkl --trials 20
+
+Measured (20 trials per policy, gaitlab defaults, evaluation seeds 1,000,000 + i): deterministic
+17/20 reach 10 m (mean final x 9.05 m, goal time 13.2 s), sampled 17/20 (8.53 m, 12.2 s);
+the thesis reports 98 % and 11.92 s for this policy in its own env.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import pickle
+import sys
+from pathlib import Path
+
+import numpy as np
+import pybullet as p
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
+
+from analysis.reference.rerun_thesis_code import install_gym_alias  # noqa: E402
+from gaitlab.config import load_config  # noqa: E402
+from gaitlab.envs.locomotion import LocomotionEnv  # noqa: E402
+
+# gaitlab's world (+x forward) -> the code's (+y forward): a quarter turn about z
+TO_CODE_WORLD = p.getQuaternionFromEuler([0.0, 0.0, math.pi / 2])
+FROM_CODE_WORLD = p.invertTransform([0, 0, 0], TO_CODE_WORLD)[1]
+# the code's spawn rotation of laikago_toes.urdf (its base frame at rest, in its world)
+CODE_BASE_AT_REST = p.getQuaternionFromEuler([math.pi / 2, 0.0, math.pi])
+CODE_JOINTS = (1, 2, 5, 6, 9, 10, 13, 14)  # FR, FL, RR, RL x (hip, knee): the same URDF indices
+FR_LEG = 2  # index of FR in gaitlab's CPG leg order (FL, BR, FR, BL)
+
+
+def _compose(*quaternions: tuple) -> tuple:
+    out = (0.0, 0.0, 0.0, 1.0)
+    for q in quaternions:
+        out = p.multiplyTransforms([0, 0, 0], out, [0, 0, 0], q)[1]
+    return out
+
+
+def code_observation(env: LocomotionEnv) -> np.ndarray:
+    """The thesis code's 20-d plain cpg observation of gaitlab's current state."""
+    body, client = env.robot.body, env.client
+    _, q = p.getBasePositionAndOrientation(body, physicsClientId=client)
+    # the same physical attitude expressed as the code's rotated base in the code's world
+    q_code = _compose(TO_CODE_WORLD, q, FROM_CODE_WORLD, CODE_BASE_AT_REST)
+    roll_x, pitch_y, _ = p.getEulerFromQuaternion(q_code)
+    _, w = p.getBaseVelocity(body, physicsClientId=client)
+    w_code = (-w[1], w[0])  # a vector in gaitlab's world, in the code's world
+    joints = [p.getJointState(body, j, physicsClientId=client)[0] for j in CODE_JOINTS]
+    cpg = env.actions.cpg
+    fr_phase = (cpg.phase_rad + cpg.offsets_rad[FR_LEG]) % (2 * math.pi)
+    return np.array([roll_x, pitch_y, *w_code, *joints, fr_phase, *cpg.params.tolist()])
+
+
+def load_policy(model_path: Path, vecnormalize_path: Path):
+    """(PPO model, obs normaliser) from the author's files (SB3 2.1 / gym 0.23 era)."""
+    from stable_baselines3 import PPO
+
+    install_gym_alias()  # the pickled VecNormalize names gym's spaces
+    model = PPO.load(model_path, device="cpu",
+                     custom_objects={"learning_rate": 3e-4, "lr_schedule": lambda _: 3e-4, "clip_range": lambda _: 0.2})
+    with open(vecnormalize_path, "rb") as handle:
+        stats = pickle.load(handle)
+    mean, std, clip = stats.obs_rms.mean, np.sqrt(stats.obs_rms.var + stats.epsilon), stats.clip_obs
+
+    def normalise(obs: np.ndarray) -> np.ndarray:
+        return np.clip((obs - mean) / std, -clip, clip).astype(np.float32)
+
+    return model, normalise
+
+
+def trial(model, normalise, seed: int, deterministic: bool, overrides: list[str]) -> tuple[float, float, bool]:
+    """(final x [m], time [s], reached the goal) of one 40 s evaluation-mode trial."""
+    env = LocomotionEnv(load_config(["env=plain", "method=cpg", *overrides]), evaluation=True)
+    try:
+        env.reset(seed=seed)
+        while True:
+            action, _ = model.predict(normalise(code_observation(env)), deterministic=deterministic)
+            _, _, terminated, truncated, info = env.step(action.astype(np.float32))
+            if terminated or truncated:
+                return info["x_m"], info["t_s"], info["reached_goal"]
+    finally:
+        env.close()
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--model", type=Path, required=True)
+    parser.add_argument("--vecnormalize", type=Path, required=True)
+    parser.add_argument("--trials", type=int, default=20)
+    parser.add_argument("overrides", nargs="*", help="gaitlab config overrides, e.g. env.start_pose=stand")
+    args = parser.parse_args()
+    model, normalise = load_policy(args.model, args.vecnormalize)
+    for deterministic in (True, False):
+        results = [trial(model, normalise, 1_000_000 + i, deterministic, args.overrides) for i in range(args.trials)]
+        x = np.array([r[0] for r in results])
+        goal_times = [r[1] for r in results if r[2]]
+        print(f"{'deterministic' if deterministic else 'stochastic'}: success {sum(r[2] for r in results)}/{len(results)}, "
+              f"mean final x {x.mean():.2f} m, mean goal time "
+              f"{np.mean(goal_times) if goal_times else float('nan'):.1f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
