@@ -49,6 +49,9 @@ plt.rcParams.update({"font.size": 11, "axes.titlesize": 12, "axes.labelsize": 11
 REFERENCE = Path(__file__).resolve().parent / "reference" / "thesis_code_plain_curves.csv"
 # The thesis code's own training curves (analysis/reference/README.md says where they come from).
 THESIS_CODE_CURVES = pd.read_csv(REFERENCE) if REFERENCE.exists() else None
+# All three of the author's plain cpg tries and the code's env re-trained here (same README).
+TRIES = REFERENCE.with_name("thesis_code_plain_cpg_tries.csv")
+THESIS_CODE_TRIES = pd.read_csv(TRIES) if TRIES.exists() else None
 
 
 class Skip(Exception):
@@ -404,11 +407,13 @@ def ablation_curves(loaded: Sequence[Run], path: Path) -> Path:
             seen.add((group.experiment, group.variant, group.method))
             unique.append(group)
     methods = [m for m in collect.METHODS if any(g.method == m for g in unique)]
+    experiments = sorted({g.experiment for g in unique})
     variants = sorted({g.variant for g in unique}, key=lambda v: (v != ablation.REFERENCE_VARIANT, v))
-    colors = {v: plt.get_cmap("tab10")(i % 10) for i, v in enumerate(variants)}
-    fig, axes = plt.subplots(1, len(methods), figsize=(6.2 * len(methods), 4.6), squeeze=False, sharey=True)
-    for ax, method in zip(axes[0], methods):
-        for group in (g for g in unique if g.method == method):
+    colors = {v: plt.get_cmap("tab20")(i % 20) for i, v in enumerate(variants)}
+    fig, axes = plt.subplots(len(experiments), len(methods), figsize=(6.2 * len(methods), 4.6 * len(experiments)),
+                             squeeze=False, sharey=True)
+    for ax, (experiment, method) in zip(axes.flat, [(e, m) for e in experiments for m in methods]):
+        for group in (g for g in unique if g.method == method and g.experiment == experiment):
             curves = collect.reward_curves_over_seeds(group.runs)
             if curves is None:
                 continue
@@ -418,7 +423,7 @@ def ablation_curves(loaded: Sequence[Run], path: Path) -> Path:
                     label=f"{group.variant} ({len(stacked)} seed{'s' if len(stacked) > 1 else ''})")
             if len(stacked) > 1:
                 ax.fill_between(grid, stacked.min(axis=0), stacked.max(axis=0), color=colors[group.variant], alpha=0.15, lw=0)
-        ax.set_title(f"{collect.METHOD_LABELS.get(method, method)}, plain environment")
+        ax.set_title(f"{experiment}: {collect.METHOD_LABELS.get(method, method)}, plain environment")
         ax.set_xlabel("timesteps")
         ax.xaxis.set_major_formatter(EngFormatter(sep=""))
         ax.legend(loc="upper left", fontsize=8)
@@ -428,7 +433,16 @@ def ablation_curves(loaded: Sequence[Run], path: Path) -> Path:
             ax.plot(shown["timesteps"], shown["ep_rew_mean"], color="black", ls="--", lw=1.2,
                     label="thesis code's run (1 env)")
             ax.legend(loc="upper left", fontsize=8)
-    axes[0][0].set_ylabel("mean training episode reward (last 100)")
+        tries = THESIS_CODE_TRIES[THESIS_CODE_TRIES["method"] == method] if THESIS_CODE_TRIES is not None else None
+        for source, curve in (tries.groupby("source", sort=False) if tries is not None else ()):
+            rerun = "rerun" in source
+            ax.plot(curve["timesteps"], curve["ep_rew_mean"], color="0.2" if rerun else "0.6", lw=1.0,
+                    ls=":" if rerun else "--", label=source if rerun else None)
+        if tries is not None and len(tries):
+            ax.plot([], [], color="0.6", ls="--", lw=1.0, label="the author's other tries")
+            ax.legend(loc="upper left", fontsize=7)
+    for row in axes:
+        row[0].set_ylabel("mean training episode reward (last 100)")
     fig.suptitle("Ablation: training reward per variant (line: mean over seeds, band: min-max)", fontsize=12)
     return _save(fig, path)
 

@@ -114,7 +114,7 @@ class RewardConfig:
     """Eq 3.3 / Eq 4.1 terms (DESIGN §4.2, §4.3, §4.5)."""
 
     progress_weight: float = 10.0
-    angular_weights: list[float] = field(default_factory=lambda: [1.0, 1.0, 0.0])
+    angular_weights: list[float] = field(default_factory=lambda: [1.0, 0.0, 1.0])  # the code's roll + yaw
     falling_pitch_rate_radps: float = 2.0
     penalty: str = "time"
     penalty_scale: float = 1000.0

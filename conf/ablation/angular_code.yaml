@@ -1,6 +1,7 @@
 # @package _global_
-# Ablation row: the thesis code's angular penalty axes, |roll rate| + |yaw rate|, instead of the
-# text's |roll rate| + |pitch rate|.
+# Round 1's row for the thesis code's angular axes, |roll rate| + |yaw rate| (the text says roll +
+# pitch). The code's axes are the default since round 2, so this row equals `default` there;
+# it stays so the round-1 runs under multirun/ablation_cpg/angular_code/ reproduce.
 variant: angular_code
 env:
   reward:

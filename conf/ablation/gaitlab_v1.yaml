@@ -9,5 +9,7 @@ cpg:
   phase_offsets_rad: [0.0, 1.5707963267948966, 3.141592653589793, 4.71238898038469]
 env:
   clip_observations: true
+  reward:
+    angular_weights: [1.0, 1.0, 0.0]
 train:
   n_envs: 32

@@ -12,6 +12,6 @@ terrain:
   lateral_friction: null
 reward:
   progress_weight: 10.0
-  angular_weights: [1.0, 1.0, 0.0]
+  angular_weights: [1.0, 0.0, 1.0]   # |roll rate| + |yaw rate|: the thesis code's (the text says roll + pitch); RESULTS.md §1
   falling_pitch_rate_radps: 2.0
   penalty: time

@@ -20,6 +20,6 @@ terrain:
   path_length_m: 16.0
 reward:
   progress_weight: 10.0
-  angular_weights: [1.0, 1.0, 0.0]
+  angular_weights: [1.0, 0.0, 1.0]   # |roll rate| + |yaw rate|: the thesis code's (the text says roll + pitch); RESULTS.md §1
   falling_pitch_rate_radps: 2.5
   penalty: time

@@ -4,14 +4,16 @@
 # switch from the defaults (conf/ablation/*.yaml says which).
 #   python -m gaitlab --multirun experiment=ablation_cpg                      # the whole grid
 #   python -m gaitlab --multirun experiment=ablation_cpg ablation=mapping_affine method=cpg seed=0
-# Runs land in multirun/ablation_cpg/<variant>/plain-<method>/seed=<seed>/;
+# Runs land in multirun/ablation_cpg_r2/<variant>/plain-<method>/seed=<seed>/;
 # python analysis/make_tables.py writes the ablation table, make_figures.py its curves.
 defaults:
   - /ablation: default
   - override /env: plain
   - override /ppo: plain
 
-experiment_name: ablation_cpg
+# Round 2 (the code's angular axes as default) writes to multirun/ablation_cpg_r2/; round 1's
+# runs (the text's axes as default) stay under multirun/ablation_cpg/ with their own table.
+experiment_name: ablation_cpg_r2
 train:
   total_timesteps: 1000000
 eval:
@@ -22,6 +24,6 @@ hydra:
     subdir: ${variant}/${env.name}-${method.name}/seed=${seed}
   sweeper:
     params:
-      ablation: default,mapping_affine,n_envs_32
+      ablation: default,angular_text,n_envs_1
       method: cpg,cpg_mod
       seed: 0,1,2

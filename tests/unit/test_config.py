@@ -86,15 +86,18 @@ def test_defaults_follow_the_thesis_code():
     assert cfg.cpg.init_ranges[0] == [1.5, 5.0] and cfg.cpg.init_ranges[6] == [0.7, 0.7]
     assert cfg.cpg.phase_offsets_rad == pytest.approx([0.0, 4.712389, 3.141593, 1.570796], abs=1e-6)
     assert cfg.env.clip_observations is False and cfg.train.n_envs == 8
+    assert cfg.env.reward.angular_weights == [1.0, 0.0, 1.0]  # roll + yaw rates, as the code
+    assert load_config(["env=slope"]).env.reward.angular_weights == [1.0, 0.0, 1.0]
     assert cfg.eval.model == "best" and cfg.train.save_best is True
     assert load_config(["method=direct"]).method.action_mapping == "affine"  # the reproduced baseline
 
 
 @pytest.mark.parametrize("variant", ["default", "mapping_affine", "n_envs_32", "n_envs_1", "init_table", "phase_lead",
-                                     "residual_centred", "angular_code", "corridor_code", "obs_clip", "gaitlab_v1"])
+                                     "residual_centred", "angular_code", "angular_text", "corridor_code", "obs_clip",
+                                     "start_stand", "time_limit_terminal", "gaitlab_v1"])
 def test_every_ablation_row_composes_and_names_itself(variant):
     cfg = load_config(["experiment=ablation_cpg", f"ablation={variant}", "method=cpg_mod"])
-    assert cfg.variant == variant and cfg.experiment_name == "ablation_cpg"
+    assert cfg.variant == variant and cfg.experiment_name == "ablation_cpg_r2"
     assert cfg.env.name == "plain" and cfg.train.total_timesteps == 1_000_000
 
 

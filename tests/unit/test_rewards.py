@@ -25,9 +25,10 @@ def test_falling_flag_uses_absolute_pitch_rate_threshold():
     assert not rewards.is_falling(1.99, 2.0) and not rewards.is_falling(-2.4, 2.5)
 
 
-def test_angular_penalty_uses_roll_and_pitch_rates_by_default():
-    weights = RewardConfig().angular_weights
-    assert rewards.angular_penalty((0.3, -0.4, 5.0), weights) == pytest.approx(0.7)
+def test_angular_penalty_uses_roll_and_yaw_rates_by_default_as_the_thesis_code():
+    weights = RewardConfig().angular_weights  # the code's |w_roll| + |w_yaw|; the text's roll + pitch is [1, 1, 0]
+    assert rewards.angular_penalty((0.3, -0.4, 5.0), weights) == pytest.approx(5.3)
+    assert rewards.angular_penalty((0.3, -0.4, 5.0), [1.0, 1.0, 0.0]) == pytest.approx(0.7)
     assert rewards.angular_penalty((0.3, -0.4, 5.0), [1.0, 1.0, 0.5]) == pytest.approx(3.2)
 
 
@@ -54,15 +55,23 @@ def _reward(cfg, **overrides):
     return rewards.step_reward(cfg, **args)
 
 
+TEXT_AXES = [1.0, 1.0, 0.0]  # Eq 3.3 as written: |w_x| + |w_y| (roll, pitch)
+
+
 def test_step_reward_while_running_is_progress_minus_angular_rates():
-    total, progress, angular, penalty, _ = _reward(RewardConfig())
+    rates = (0.1, -0.2, 0.05)
+    total, progress, angular, penalty, _ = _reward(RewardConfig(angular_weights=TEXT_AXES), body_rate_radps=rates)
     assert progress == pytest.approx(5.0) and angular == pytest.approx(-0.3) and penalty == 0.0
     assert total == pytest.approx(4.7)
+    total, _, angular, _, _ = _reward(RewardConfig(), body_rate_radps=rates)  # the code's roll + yaw
+    assert angular == pytest.approx(-0.15) and total == pytest.approx(4.85)
 
 
 def test_step_reward_drops_progress_when_pitch_rate_signals_a_fall():
-    total, progress, _, _, _ = _reward(RewardConfig(), body_rate_radps=(0.0, 3.0, 0.0))
+    total, progress, _, _, _ = _reward(RewardConfig(angular_weights=TEXT_AXES), body_rate_radps=(0.0, 3.0, 0.0))
     assert progress == 0.0 and total == pytest.approx(-3.0)
+    total, progress, _, _, _ = _reward(RewardConfig(), body_rate_radps=(0.0, 3.0, 0.0))
+    assert progress == 0.0 and total == 0.0  # the code's axes do not penalise the pitch rate itself
 
 
 def test_step_reward_on_failure_is_only_the_penalty():
