@@ -116,14 +116,14 @@ hydra:
     - hydra.mode=MULTIRUN
     task:
     - experiment=ablation_cpg
-    - ablation=default
+    - ablation=angular_code
     - method=cpg
-    - seed=2
+    - seed=1
     - train.progress_bar=false
   job:
     name: gaitlab
     chdir: false
-    override_dirname: ablation=default,experiment=ablation_cpg,method=cpg,seed=2,train.progress_bar=false
+    override_dirname: ablation=angular_code,experiment=ablation_cpg,method=cpg,seed=1,train.progress_bar=false
     id: ???
     num: ???
     config_name: config
@@ -152,7 +152,7 @@ hydra:
     choices:
       policy: null
       experiment: ablation_cpg
-      ablation: default
+      ablation: angular_code
       collect: default
       vae: default
       algo: ppo
@@ -170,7 +170,7 @@ hydra:
       hydra/output: default
   verbose: false
 task: train
-seed: 2
+seed: 1
 env:
   name: plain
   goal_m: 10.0
@@ -182,6 +182,8 @@ env:
   max_base_speed_mps: 20.0
   random_cpg_init: true
   clip_observations: false
+  time_limit_terminal: false
+  start_pose: pattern
   vision: false
   latent_dim: 16
   latent_every_steps: 50
@@ -202,8 +204,8 @@ env:
     progress_weight: 10.0
     angular_weights:
     - 1.0
-    - 1.0
     - 0.0
+    - 1.0
     falling_pitch_rate_radps: 2.0
     penalty: time
     penalty_scale: 1000.0
@@ -349,6 +351,11 @@ train:
   update_threads: 2
   worker_spin_ms: 5.0
   save_best: true
+  video_every: null
+  video_seconds: 5.0
+  video_fps: 15
+  video_width_px: 320
+  video_height_px: 180
 eval:
   episodes: 20
   deterministic: true
@@ -416,7 +423,7 @@ video:
   overlay: true
   progress_bar: true
 experiment_name: ablation_cpg
-variant: default
+variant: angular_code
 run_dir: outputs/${env.name}-${method.name}/seed=${seed}
 overwrite: false
 collect:

@@ -1,0 +1,5 @@
+- ablation=angular_code
+- method=cpg
+- seed=1
+- experiment=ablation_cpg
+- train.progress_bar=False
