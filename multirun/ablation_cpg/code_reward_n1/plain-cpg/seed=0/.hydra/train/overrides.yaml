@@ -1,0 +1,9 @@
+- ablation=angular_code
+- method=cpg
+- seed=0
+- experiment=ablation_cpg
+- variant=code_reward_n1
+- train.n_envs=1
+- train.vec_env=dummy
+- train.n_workers=1
+- train.progress_bar=False
