@@ -7,6 +7,13 @@ defaults:
   - override /ppo: plain
 
 experiment_name: table_4_3
+# One env, as the thesis code trained: with the code's angular axes PPO+CPG learned in 3/3 seeds
+# with one env and 1/2 with 8 (RESULTS.md §1, round 2). One env runs ~600 steps/s on one core:
+# launch two seeds as two background commands to use both cores.
+train:
+  n_envs: 1
+  vec_env: dummy
+  n_workers: 1
 hydra:
   sweeper:
     params:

@@ -90,6 +90,8 @@ def test_defaults_follow_the_thesis_code():
     assert load_config(["env=slope"]).env.reward.angular_weights == [1.0, 0.0, 1.0]
     assert cfg.eval.model == "best" and cfg.train.save_best is True
     assert load_config(["method=direct"]).method.action_mapping == "affine"  # the reproduced baseline
+    table = load_config(["experiment=table_4_3", "method=cpg"]).train  # Table 4.3: one env, as the code
+    assert (table.n_envs, table.vec_env, table.n_workers) == (1, "dummy", 1)
 
 
 @pytest.mark.parametrize("variant", ["default", "mapping_affine", "n_envs_32", "n_envs_1", "init_table", "phase_lead",
