@@ -1,0 +1,7 @@
+- ablation=n_envs_1
+- method=cpg
+- seed=1
+- experiment=ablation_cpg
+- variant=code_reward_n1
+- experiment_name=ablation_cpg
+- train.progress_bar=False
