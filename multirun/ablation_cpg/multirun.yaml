@@ -10,7 +10,7 @@ hydra:
     _target_: hydra._internal.core_plugins.basic_sweeper.BasicSweeper
     max_batch_size: null
     params:
-      ablation: default,mapping_affine,n_envs_32
+      ablation: default,angular_text,n_envs_1
       method: cpg,cpg_mod
       seed: 0,1,2
   help:
@@ -116,14 +116,16 @@ hydra:
     - hydra.mode=MULTIRUN
     task:
     - experiment=ablation_cpg
-    - ablation=angular_code
+    - ablation=n_envs_1
+    - variant=code_reward_n1
+    - experiment_name=ablation_cpg
     - method=cpg
     - seed=1
     - train.progress_bar=false
   job:
     name: gaitlab
     chdir: false
-    override_dirname: ablation=angular_code,experiment=ablation_cpg,method=cpg,seed=1,train.progress_bar=false
+    override_dirname: ablation=n_envs_1,experiment=ablation_cpg,experiment_name=ablation_cpg,method=cpg,seed=1,train.progress_bar=false,variant=code_reward_n1
     id: ???
     num: ???
     config_name: config
@@ -152,7 +154,7 @@ hydra:
     choices:
       policy: null
       experiment: ablation_cpg
-      ablation: angular_code
+      ablation: n_envs_1
       collect: default
       vae: default
       algo: ppo
@@ -340,9 +342,9 @@ algo:
   target_noise_clip: 0.5
 train:
   total_timesteps: 1000000
-  n_envs: 8
-  vec_env: subproc
-  n_workers: 2
+  n_envs: 1
+  vec_env: dummy
+  n_workers: 1
   checkpoint_every: 200000
   normalize_obs: true
   normalize_reward: true
@@ -423,7 +425,7 @@ video:
   overlay: true
   progress_bar: true
 experiment_name: ablation_cpg
-variant: angular_code
+variant: code_reward_n1
 run_dir: outputs/${env.name}-${method.name}/seed=${seed}
 overwrite: false
 collect:

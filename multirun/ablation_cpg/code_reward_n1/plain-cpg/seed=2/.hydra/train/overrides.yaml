@@ -1,0 +1,7 @@
+- ablation=n_envs_1
+- method=cpg
+- seed=2
+- experiment=ablation_cpg
+- variant=code_reward_n1
+- experiment_name=ablation_cpg
+- train.progress_bar=False
