@@ -1,0 +1,10 @@
+- ablation=angular_code
+- method=cpg
+- seed=0
+- experiment=ablation_cpg
+- variant=code_reward_stand_n1
+- env.start_pose=stand
+- train.n_envs=1
+- train.vec_env=dummy
+- train.n_workers=1
+- train.progress_bar=False
