@@ -136,12 +136,11 @@ class LocomotionEnv(gym.Env):
             else:
                 params = cpg.as_param_array(self.cfg.cpg.rollout_params)
         self._motor_targets[:] = self.actions.reset(params)
+        spawn_height_m = SPAWN_HEIGHT_M
         if env_cfg.start_pose == "stand":  # the thesis code's start; the first step commands the gait
             self._motor_targets[:] = CODE_START_POSE_RAD
-            start_z = CODE_START_HEIGHT_M + terrain.height_at(self.segments, 0.0)
-        else:
-            start_z = SPAWN_HEIGHT_M + terrain.height_at(self.segments, 0.0)
-        self.robot.reset((0.0, 0.0, start_z), self._motor_targets)
+            spawn_height_m = CODE_START_HEIGHT_M
+        self.robot.reset((0.0, 0.0, spawn_height_m + terrain.height_at(self.segments, 0.0)), self._motor_targets)
         self._apply_episode_physics()
         self._step = 0
         self._episode_terms = [0.0, 0.0, 0.0]
