@@ -24,7 +24,8 @@ from tqdm import tqdm
 
 from gaitlab.config import Config, ConfigError
 from gaitlab.envs.locomotion import LocomotionEnv
-from gaitlab.learn.evaluate import ActionFn, action_fn, load_policy, load_run_config, resolve_model_choice
+from gaitlab.learn.evaluate import (ActionFn, action_fn, evaluation_env, load_policy, load_run_config,
+                                    resolve_model_choice)
 from gaitlab.runs import RunPaths
 
 MACRO_BLOCK_PX = 2  # frames stay at the requested size (even sizes suit yuv420p)
@@ -146,14 +147,27 @@ def write_rollout(path: Path, env: LocomotionEnv, act: ActionFn, normalizer: Vec
         writer.close()
 
 
+def active_perturbations(env_cfg: Any) -> list[str]:
+    """Names of the perturbations the trial runs under (sensor noise, randomised physics, a push), for the title."""
+    names = []
+    if env_cfg.noise.active:
+        names.append("sensor noise")
+    if env_cfg.randomize.active:
+        names.append("randomised physics")
+    if env_cfg.push.impulse_ns > 0:
+        names.append(f"push {env_cfg.push.impulse_ns:g} N·s")
+    return names
+
+
 def record(cfg: Config, root: Path) -> dict[str, Any]:
     """Render the trial; returns a summary (path, frames, duration, final pose)."""
     run_cfg = load_run_config(root)
     run_cfg = dataclasses.replace(run_cfg, eval=cfg.eval, video=cfg.video, run_dir=str(root))
-    limit = cfg.eval.time_limit_s or run_cfg.env.eval_time_limit_s
+    env_cfg = evaluation_env(run_cfg)  # as task=evaluate: eval.time_limit_s, eval.noise/randomize/push
+    limit = env_cfg.eval_time_limit_s
     if cfg.video.max_seconds is not None:
         limit = min(limit, cfg.video.max_seconds)
-    run_cfg = dataclasses.replace(run_cfg, env=dataclasses.replace(run_cfg.env, eval_time_limit_s=limit))
+    run_cfg = dataclasses.replace(run_cfg, env=dataclasses.replace(env_cfg, eval_time_limit_s=limit))
     model_choice = resolve_model_choice(root, cfg.eval.model)
     model, normalizer = load_policy(root, model_choice)
     from gaitlab.learn.train import latent_source_for
@@ -167,6 +181,9 @@ def record(cfg: Config, root: Path) -> dict[str, Any]:
     path = video_path(cfg, root)
     title = f"{run_cfg.env.name}-{run_cfg.method.name} seed={run_cfg.seed} | trial {cfg.video.trial} | " \
             f"{cfg.video.policy} policy, {model_choice} model"
+    perturbations = active_perturbations(run_cfg.env)
+    if perturbations:
+        title += " | " + ", ".join(perturbations)
     progress = tqdm(total=int(round(limit * cfg.video.fps)) + 1, desc="rendering", unit="frame",
                     disable=not cfg.video.progress_bar)
     try:

@@ -66,3 +66,22 @@ def test_shipped_policies_resolve_and_evaluate_without_touching_their_run(name, 
     summary = json.loads((out / "evaluation.json").read_text())
     assert summary["evaluation"]["model"] == "best" and summary["run_dir"].endswith(preset["run_dir"])
     assert (run / "meta.json").read_bytes() == meta_before
+
+
+def test_video_replays_the_evaluation_trial_under_the_same_push(trained_run, tmp_path):
+    """eval.push (like eval.noise/randomize) applies to the rendered trial as it does to task=evaluate."""
+    import pandas as pd
+
+    push = ["eval.push.impulse_ns=60", "eval.push.time_s=[0.1,0.1]", "eval.push.direction_deg=0"]
+    common = ["video.format=gif", "video.fps=10", "video.width_px=64", "video.height_px=64", "video.max_seconds=0.5",
+              "video.progress_bar=false", "eval.time_limit_s=0.5"]
+    pushed = json.loads(gaitlab("task=video", f"run_dir={trained_run}", *common, *push,
+                                f"video.out={tmp_path / 'pushed.gif'}").stdout.strip().splitlines()[-1])
+    still = json.loads(gaitlab("task=video", f"run_dir={trained_run}", *common,
+                               f"video.out={tmp_path / 'still.gif'}").stdout.strip().splitlines()[-1])
+    out = tmp_path / "eval"
+    gaitlab("task=evaluate", f"run_dir={trained_run}", "eval.episodes=1", "eval.time_limit_s=0.5",
+            "eval.extra_policies=[]", *push, f"eval.out_dir={out}", f"hydra.run.dir={out}")
+    evaluated_x = float(pd.read_csv(out / "eval" / "trials.csv")["final_x_m"].iloc[0])
+    assert pushed["final_x_m"] == pytest.approx(evaluated_x, abs=1e-3)
+    assert pushed["final_x_m"] > still["final_x_m"] + 0.1  # 60 N·s forward on a ~25 kg base moves it
