@@ -100,11 +100,12 @@ def with_algorithm_column(rows: Sequence[dict[str, Any]], headers: list[str],
 
 def rl_row(group: Group, spec: TableSpec) -> dict[str, Any]:
     """Numbers of one row: per-seed means, intervals, pooled success, thesis values."""
-    final_x, goal_time, successes, trials = [], [], 0, 0
+    final_x, drift, goal_time, successes, trials = [], [], [], 0, 0
     for run in group.runs:
         table = run.trials()
         reached = table["reached_goal"].astype(bool)
         final_x.append(float(table["final_x_m"].mean()))
+        drift.append(float(table["final_y_m"].abs().mean()) if "final_y_m" in table else math.nan)
         goal_time.append(float(table.loc[reached, "goal_time_s"].mean()) if reached.any() else math.nan)
         successes += int(reached.sum())
         trials += int(len(table))
@@ -130,6 +131,7 @@ def rl_row(group: Group, spec: TableSpec) -> dict[str, Any]:
         "mean_final_x_m_ci_low": x_low,
         "mean_final_x_m_ci_high": x_high,
         "thesis_mean_final_x_m": thesis[0],
+        "mean_abs_final_y_m": collect.finite_mean(drift),
         "mean_goal_time_s": collect.finite_mean(goal_seeds),
         "mean_goal_time_s_ci_low": g_low,
         "mean_goal_time_s_ci_high": g_high,
@@ -148,7 +150,7 @@ def rl_markdown(spec: TableSpec, rows: list[dict[str, Any]]) -> str:
     """Markdown for one of Tables 4.3 / 4.5 / 4.7."""
     headers = [
         "Method", "Eval policy", "Seeds", "Trials", "Timesteps",
-        "Mean final pose [m] [95% CI]", "Thesis", "Mean goal time [s] [95% CI]", "Thesis",
+        "Mean final pose [m] [95% CI]", "Thesis", "Mean lateral drift [m]", "Mean goal time [s] [95% CI]", "Thesis",
         "Success rate [95% Wilson]", "Thesis",
     ]
     body = []
@@ -158,7 +160,7 @@ def rl_markdown(spec: TableSpec, rows: list[dict[str, Any]]) -> str:
         body.append([
             r["label"], f"{r['policy']}, {r['model']} model", r["seeds"], str(r["trials"]), fmt_span(r),
             fmt_ci(r["mean_final_x_m"], r["mean_final_x_m_ci_low"], r["mean_final_x_m_ci_high"], r["n_seeds"]),
-            fmt(r["thesis_mean_final_x_m"]),
+            fmt(r["thesis_mean_final_x_m"]), fmt(r["mean_abs_final_y_m"]),
             goal, fmt(r["thesis_mean_goal_time_s"]),
             fmt_success(r), f"{100 * r['thesis_success_rate']:.0f}%",
         ])
@@ -166,7 +168,8 @@ def rl_markdown(spec: TableSpec, rows: list[dict[str, Any]]) -> str:
     policies = sorted({f"{r['policy']}, {r['model']} model" for r in rows})
     notes = (f"Evaluation policy: {'; '.join(policies)} (deterministic: the Gaussian's mean, SB3's convention; "
              f"stochastic: sampled, as the thesis code's rollout script; expected: E[clip(mu + sigma eps)]; "
-             f"best model: the best mean training reward, as the thesis code kept; older runs: final). {STATS_NOTE}")
+             f"best model: the best mean training reward, as the thesis code kept; older runs: final). "
+             f"Lateral drift: mean |final_y_m| (the thesis reports none). {STATS_NOTE}")
     if several_algorithms(rows):
         notes += f" {ALGORITHM_NOTE} The thesis columns are its PPO numbers, beside every algorithm's row."
     mixed = [r["label"] for r in rows if ";" in r["commits"]]
