@@ -94,13 +94,19 @@ def test_defaults_follow_the_thesis_code():
     assert (table.n_envs, table.vec_env, table.n_workers) == (1, "dummy", 1)
 
 
-@pytest.mark.parametrize("variant", ["default", "mapping_affine", "n_envs_32", "n_envs_1", "init_table", "phase_lead",
+@pytest.mark.parametrize("variant", ["default", "mapping_affine", "n_envs_32", "n_envs_1", "n_envs_8", "init_table", "phase_lead",
                                      "residual_centred", "angular_code", "angular_text", "corridor_code", "obs_clip",
                                      "start_stand", "time_limit_terminal", "gaitlab_v1"])
 def test_every_ablation_row_composes_and_names_itself(variant):
     cfg = load_config(["experiment=ablation_cpg", f"ablation={variant}", "method=cpg_mod"])
     assert cfg.variant == variant and cfg.experiment_name == "ablation_cpg_r2"
     assert cfg.env.name == "plain" and cfg.train.total_timesteps == 1_000_000
+
+
+@pytest.mark.parametrize("variant, n_envs", [("default", 1), ("angular_text", 1), ("n_envs_8", 8), ("n_envs_32", 32)])
+def test_ablation_round_2_trains_one_env_unless_the_row_changes_the_env_count(variant, n_envs):
+    train = load_config(["experiment=ablation_cpg", f"ablation={variant}", "method=cpg"]).train
+    assert train.n_envs == n_envs and (train.vec_env == "dummy") == (n_envs == 1)
 
 
 @pytest.mark.parametrize("algo", ["ppo", "sac", "td3"])
