@@ -11,6 +11,7 @@ defaults:
   - _self_
   - experiment: null     # a thesis-table preset: experiment=table_4_3 | table_4_5 | table_4_7 | smoke
   - policy: null         # a shipped policy (conf/policy/): task=evaluate|video policy=plain_cpg_mod
+  - perturb: null        # a robustness evaluation (conf/perturb/): task=evaluate perturb=imu_noise
 
 task: train              # train (then evaluate) | evaluate | rollout | bench
 seed: 0

@@ -1,0 +1,7 @@
+# @package _global_
+# Robustness evaluation: a sideways push of 30 N·s over 0.1 s (1.17 m/s on the 25.6 kg robot) at a time uniform in 2-6 s.
+eval:
+  tag: push_30
+  push:
+    impulse_ns: 30.0
+    direction_deg: 90.0
