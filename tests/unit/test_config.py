@@ -124,3 +124,26 @@ def test_off_policy_learners_need_no_ppo_rollout_split_and_bad_values_name_their
         load_config(["algo=td3", "algo.gradient_steps=0"])
     with pytest.raises(ConfigError, match=r"algo\.name"):
         load_config(["algo.name=ddpg"])
+
+
+@pytest.mark.parametrize("experiment, env, noisy, energy", [("robust_plain", "plain", True, 0.0),
+                                                            ("energy_plain", "plain", False, 5.0),
+                                                            ("robust_slope", "slope", True, 0.0)])
+def test_issue_13_training_presets_change_only_what_they_study(experiment, env, noisy, energy):
+    cfg = load_config([f"experiment={experiment}"])
+    assert (cfg.env.name, cfg.method.name, cfg.experiment_name) == (env, "cpg_mod", experiment)
+    assert cfg.env.noise.active == noisy and cfg.env.randomize.active == noisy
+    assert cfg.env.reward.energy_weight == energy and cfg.env.push.impulse_ns == 0
+    assert cfg.train.n_envs == (1 if env == "plain" else 8)  # plain: Table 4.3's one env
+    if noisy:
+        assert (cfg.env.noise.imu_angle_std_rad, cfg.env.noise.imu_rate_std_radps) == (0.05, 0.2)
+        assert cfg.env.randomize.friction == [0.4, 1.0] and cfg.eval.noise.active is False  # evaluated as trained
+
+
+@pytest.mark.parametrize("name", ["imu_noise", "imu_noise_x2", "friction", "friction_low", "payload", "latency",
+                                  "push_15", "push_30", "target"])
+def test_every_robustness_setting_names_itself_and_perturbs_only_the_evaluation(name):
+    cfg = load_config(["task=evaluate", f"perturb={name}"])
+    assert cfg.eval.tag
+    assert cfg.eval.noise.active or cfg.eval.randomize.active or cfg.eval.push.impulse_ns > 0
+    assert not (cfg.env.noise.active or cfg.env.randomize.active or cfg.env.push.impulse_ns > 0)
