@@ -29,8 +29,10 @@ RESIDUAL_MAPPINGS = ("code", "centred")
 START_POSES = ("pattern", "stand")
 EVAL_POLICIES = ("deterministic", "stochastic", "expected")
 EVAL_MODELS = ("best", "final")
-# Keys that change how a training run is executed (speed, logging), never its numbers:
-# a run may resume under other values, and analysis pools runs that differ in them.
+# Keys that change how a training run is executed (speed, logging), not what it learns from:
+# a run may resume under other values, and analysis pools runs that differ in them. One of
+# them moves the numbers all the same: train.update_threads reorders the update's float sums,
+# so a run repeats bit for bit only with the same value (README, performance notes).
 EXECUTION_ONLY_KEYS = (
     "train.progress_bar", "train.checkpoint_every", "train.worker_spin_ms", "train.update_threads", "train.save_best",
     "train.video_every", "train.video_seconds", "train.video_fps", "train.video_width_px", "train.video_height_px",
