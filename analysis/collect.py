@@ -101,7 +101,7 @@ THESIS_3_2 = (
 # Sections a task never reads are ignored too (``rollout``, ``bench``, ``collect`` for
 # training; everything outside ``vae`` for a VAE run). Everything else must agree.
 IGNORED_KEYS = (
-    "seed", "run_dir", "experiment_name", "variant", "overwrite", *EXECUTION_ONLY_KEYS,
+    "seed", "run_dir", "experiment_name", "variant", "overwrite", "algo.dir_suffix", *EXECUTION_ONLY_KEYS,
     # how a run was evaluated is compared as eval.policy and eval.model (see comparable_config)
     "eval.deterministic", "eval.extra_policies", "eval.n_workers", "eval.out_dir", "eval.tag",
     "vae.out_dir", "vae.export_dir", "vae.progress_bar", "collect.progress_bar",

@@ -16,7 +16,7 @@ defaults:
 task: train              # train (then evaluate) | evaluate | rollout | bench
 seed: 0
 experiment_name: default
-run_dir: outputs/${env.name}-${method.name}/seed=${seed}
+run_dir: outputs/${env.name}-${method.name}${algo.dir_suffix}/seed=${seed}
 overwrite: false
 
 hydra:
@@ -28,4 +28,4 @@ hydra:
     dir: ${run_dir}
   sweep:
     dir: multirun/${experiment_name}
-    subdir: ${env.name}-${method.name}/seed=${seed}
+    subdir: ${env.name}-${method.name}${algo.dir_suffix}/seed=${seed}

@@ -455,10 +455,14 @@ class AlgoConfig:
     thesis §4.2) from the off-policy keys below, whose sources conf/algo/*.yaml give.
 
     ``train_freq`` counts vector-env steps (each is ``train.n_envs`` transitions) and
-    ``gradient_steps`` updates per training phase; ``gamma`` is the discount.
+    ``gradient_steps`` updates per training phase (-1: one per transition collected);
+    ``gamma`` is the discount. ``dir_suffix`` follows the method in run directory names
+    (``plain-cpg_mod-sac/seed=0``), so a sweep over algorithms keeps each run apart; PPO's
+    is empty, the thesis's layout.
     """
 
     name: str = "ppo"
+    dir_suffix: str = ""
     learning_rate: float = 7.3e-4
     buffer_size: int = 300_000
     batch_size: int = 256
@@ -478,6 +482,8 @@ class AlgoConfig:
 
     def __post_init__(self) -> None:
         _require(self.name in ALGOS, "algo.name", f"unknown algorithm {self.name!r}; choose one of {ALGOS} (algo=ppo|sac|td3)")
+        _require(bool(re.fullmatch(r"[A-Za-z0-9_.-]*", self.dir_suffix)), "algo.dir_suffix",
+                 f"must be a plain name part (letters, digits, _ . -), got {self.dir_suffix!r}")
         _require(self.learning_rate > 0, "algo.learning_rate", "must be positive")
         _require(self.buffer_size > 0, "algo.buffer_size", "must be positive")
         _require(0 < self.batch_size <= self.buffer_size, "algo.batch_size", "must be in (0, algo.buffer_size]")

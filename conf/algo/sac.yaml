@@ -2,14 +2,15 @@
 # Values: rl-baselines3-zoo's tuned SAC for the PyBullet locomotion envs (hyperparams/sac.yml,
 # "pybullet-defaults": HalfCheetah/Ant/Walker2D/HopperBulletEnv-v0) except where noted.
 name: sac
+dir_suffix: -sac   # run dirs: <env>-<method>-sac/seed=<s>
 learning_rate: 7.3e-4
 buffer_size: 300000
 batch_size: 256
 learning_starts: 10000
 tau: 0.02
 gamma: 0.99          # zoo: 0.98, a 50-step horizon; at 500 Hz that is 0.1 s, so the thesis's PPO value
-train_freq: 8        # zoo: 8 steps of 1 env; here 8 vector steps of train.n_envs (8) envs = 64 transitions
-gradient_steps: 64   # zoo: 8 per 8 transitions; kept at one gradient step per transition
+train_freq: 8        # zoo: 8 steps of 1 env; here 8 vector steps of train.n_envs envs (64 transitions with 8)
+gradient_steps: -1   # zoo: 8 per 8 transitions; -1 (SB3: one per transition collected) keeps that at any env count
 net_arch: [400, 300]
 ent_coef: auto
 use_sde: true

@@ -3,14 +3,15 @@
 # Walker2D/Hopper/AntBulletEnv-v0) except where noted; policy_delay and the target noise are
 # SB3's defaults.
 name: td3
+dir_suffix: -td3   # run dirs: <env>-<method>-td3/seed=<s>
 learning_rate: 1.0e-3
 buffer_size: 1000000
 batch_size: 100
 learning_starts: 10000
 tau: 0.005           # SB3 default (the zoo file leaves it)
 gamma: 0.99
-train_freq: 125      # zoo: 1000 steps of 1 env; here 125 vector steps of 8 envs = 1000 transitions
-gradient_steps: 1000 # zoo: 1000, one gradient step per transition
+train_freq: 125      # zoo: 1000 steps of 1 env; here 125 vector steps (1000 transitions with 8 envs)
+gradient_steps: -1   # zoo: 1000 per 1000 transitions; -1 (SB3: one per transition collected) at any env count
 net_arch: [400, 300]
 action_noise_std: 0.1  # Gaussian exploration noise, in units of the action Box's half-range
 policy_delay: 2

@@ -26,7 +26,7 @@ eval:
   extra_policies: [stochastic, expected]
 hydra:
   sweep:
-    subdir: ${variant}/${env.name}-${method.name}/seed=${seed}
+    subdir: ${variant}/${env.name}-${method.name}${algo.dir_suffix}/seed=${seed}
   sweeper:
     params:
       ablation: default,angular_text,n_envs_8

@@ -6,7 +6,7 @@ defaults:
   - override /method: cpg
 
 experiment_name: smoke
-run_dir: outputs/smoke/${env.name}-${method.name}/seed=${seed}
+run_dir: outputs/smoke/${env.name}-${method.name}${algo.dir_suffix}/seed=${seed}
 ppo:
   n_steps: 2048
   batch_size: 512

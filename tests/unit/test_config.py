@@ -114,6 +114,8 @@ def test_every_algorithm_composes_with_every_method(algo):
     for method in ("direct", "cpg", "cpg_mod"):
         cfg = load_config([f"algo={algo}", f"method={method}"])
         assert cfg.algo.name == algo and cfg.algo.off_policy == (algo != "ppo")
+        # a sweep over algorithms writes each to its own directory; PPO keeps the thesis layout
+        assert cfg.run_dir == f"outputs/plain-{method}{'' if algo == 'ppo' else '-' + algo}/seed=0"
 
 
 def test_off_policy_learners_need_no_ppo_rollout_split_and_bad_values_name_their_key():
@@ -147,3 +149,15 @@ def test_every_robustness_setting_names_itself_and_perturbs_only_the_evaluation(
     assert cfg.eval.tag
     assert cfg.eval.noise.active or cfg.eval.randomize.active or cfg.eval.push.impulse_ns > 0
     assert not (cfg.env.noise.active or cfg.env.randomize.active or cfg.env.push.impulse_ns > 0)
+
+
+def test_algorithm_sweeps_put_each_algorithm_in_its_own_sweep_directory():
+    from hydra import compose, initialize_config_dir
+
+    from gaitlab.config import CONF_DIR, register_configs
+
+    register_configs()
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base=None):
+        subdirs = {algo: compose("config", overrides=[f"algo={algo}", "method=cpg_mod"],
+                                 return_hydra_config=True).hydra.sweep.subdir for algo in ("ppo", "sac", "td3")}
+    assert subdirs == {"ppo": "plain-cpg_mod/seed=0", "sac": "plain-cpg_mod-sac/seed=0", "td3": "plain-cpg_mod-td3/seed=0"}
