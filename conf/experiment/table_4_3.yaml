@@ -1,7 +1,8 @@
 # @package _global_
 # Table 4.3: plain environment, the three methods, Table 4.2 hyperparameters.
 #   python -m gaitlab --multirun experiment=table_4_3
-# Each job is one seeded run (10^7 timesteps); results land in multirun/table_4_3/.
+# Each job is one seeded run of 3·10^6 timesteps (issue 10's budget; the thesis trained 10^7:
+# add train.total_timesteps=10000000); results land in multirun/table_4_3/.
 defaults:
   - override /env: plain
   - override /ppo: plain
@@ -14,6 +15,7 @@ train:
   n_envs: 1
   vec_env: dummy
   n_workers: 1
+  total_timesteps: 3000000
 hydra:
   sweeper:
     params:

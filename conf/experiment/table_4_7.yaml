@@ -1,12 +1,15 @@
 # @package _global_
 # Table 4.7: slope environment, Table 4.6 hyperparameters (smaller updates).
 #   python -m gaitlab --multirun experiment=table_4_7
-# Each job is one seeded run (10^7 timesteps); results land in multirun/table_4_7/.
+# Each job is one seeded run of 5·10^6 timesteps (issue 11's budget; the thesis trained 10^7:
+# add train.total_timesteps=10000000); results land in multirun/table_4_7/.
 defaults:
   - override /env: slope
   - override /ppo: slope_small
 
 experiment_name: table_4_7
+train:
+  total_timesteps: 5000000
 hydra:
   sweeper:
     params:

@@ -161,3 +161,13 @@ def test_algorithm_sweeps_put_each_algorithm_in_its_own_sweep_directory():
         subdirs = {algo: compose("config", overrides=[f"algo={algo}", "method=cpg_mod"],
                                  return_hydra_config=True).hydra.sweep.subdir for algo in ("ppo", "sac", "td3")}
     assert subdirs == {"ppo": "plain-cpg_mod/seed=0", "sac": "plain-cpg_mod-sac/seed=0", "td3": "plain-cpg_mod-td3/seed=0"}
+
+
+@pytest.mark.parametrize("experiment, env, vision, budget", [("table_4_3", "plain", False, 3_000_000),
+                                                             ("table_4_5", "slope", True, 5_000_000),
+                                                             ("table_4_7", "slope", True, 5_000_000),
+                                                             ("vision_ablation", "slope", False, 5_000_000)])
+def test_table_presets_carry_the_issues_budgets(experiment, env, vision, budget):
+    cfg = load_config([f"experiment={experiment}", "method=cpg_mod"])
+    assert (cfg.env.name, cfg.env.vision, cfg.train.total_timesteps) == (env, vision, budget)
+    assert cfg.experiment_name == experiment
