@@ -484,6 +484,13 @@ def finite_mean(values: Sequence[float]) -> float:
     return float(np.mean(data)) if data else math.nan
 
 
+def median_cost_of_transport(tables: Sequence[pd.DataFrame]) -> float:
+    """Median cost of transport over the pooled trials of ``tables`` that have one (the
+    evaluation leaves it NaN for trials that moved 0.1 m or less); NaN if none do."""
+    values = [float(v) for t in tables if "cost_of_transport" in t for v in t["cost_of_transport"] if math.isfinite(v)]
+    return float(np.median(values)) if values else math.nan
+
+
 # ------------------------------------------------------------------------------------------
 # VAE run files (Table 3.2, Figures 3.3 / 3.4): not in RunPaths, read with pandas / json
 

@@ -100,9 +100,10 @@ def with_algorithm_column(rows: Sequence[dict[str, Any]], headers: list[str],
 
 def rl_row(group: Group, spec: TableSpec) -> dict[str, Any]:
     """Numbers of one row: per-seed means, intervals, pooled success, thesis values."""
-    final_x, drift, goal_time, successes, trials = [], [], [], 0, 0
+    final_x, drift, goal_time, successes, trials, tables = [], [], [], 0, 0, []
     for run in group.runs:
         table = run.trials()
+        tables.append(table)
         reached = table["reached_goal"].astype(bool)
         final_x.append(float(table["final_x_m"].mean()))
         drift.append(float(table["final_y_m"].abs().mean()) if "final_y_m" in table else math.nan)
@@ -132,6 +133,7 @@ def rl_row(group: Group, spec: TableSpec) -> dict[str, Any]:
         "mean_final_x_m_ci_high": x_high,
         "thesis_mean_final_x_m": thesis[0],
         "mean_abs_final_y_m": collect.finite_mean(drift),
+        "median_cost_of_transport": collect.median_cost_of_transport(tables),
         "mean_goal_time_s": collect.finite_mean(goal_seeds),
         "mean_goal_time_s_ci_low": g_low,
         "mean_goal_time_s_ci_high": g_high,
@@ -151,7 +153,7 @@ def rl_markdown(spec: TableSpec, rows: list[dict[str, Any]]) -> str:
     headers = [
         "Method", "Eval policy", "Seeds", "Trials", "Timesteps",
         "Mean final pose [m] [95% CI]", "Thesis", "Mean lateral drift [m]", "Mean goal time [s] [95% CI]", "Thesis",
-        "Success rate [95% Wilson]", "Thesis",
+        "Success rate [95% Wilson]", "Thesis", "Median CoT",
     ]
     body = []
     for r in rows:
@@ -162,14 +164,16 @@ def rl_markdown(spec: TableSpec, rows: list[dict[str, Any]]) -> str:
             fmt_ci(r["mean_final_x_m"], r["mean_final_x_m_ci_low"], r["mean_final_x_m_ci_high"], r["n_seeds"]),
             fmt(r["thesis_mean_final_x_m"]), fmt(r["mean_abs_final_y_m"]),
             goal, fmt(r["thesis_mean_goal_time_s"]),
-            fmt_success(r), f"{100 * r['thesis_success_rate']:.0f}%",
+            fmt_success(r), f"{100 * r['thesis_success_rate']:.0f}%", fmt(r["median_cost_of_transport"]),
         ])
     headers, body = with_algorithm_column(rows, headers, body)
     policies = sorted({f"{r['policy']}, {r['model']} model" for r in rows})
     notes = (f"Evaluation policy: {'; '.join(policies)} (deterministic: the Gaussian's mean, SB3's convention; "
              f"stochastic: sampled, as the thesis code's rollout script; expected: E[clip(mu + sigma eps)]; "
              f"best model: the best mean training reward, as the thesis code kept; older runs: final). "
-             f"Lateral drift: mean |final_y_m| (the thesis reports none). {STATS_NOTE}")
+             f"Lateral drift: mean |final_y_m|; CoT: cost of transport, energy / (m g distance) with energy "
+             f"the sum of |tau omega| dt over the 8 motors, median over the pooled trials that moved more than "
+             f"0.1 m (the thesis reports neither). {STATS_NOTE}")
     if several_algorithms(rows):
         notes += f" {ALGORITHM_NOTE} The thesis columns are its PPO numbers, beside every algorithm's row."
     mixed = [r["label"] for r in rows if ";" in r["commits"]]

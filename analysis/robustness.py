@@ -13,6 +13,7 @@ import pandas as pd
 
 from analysis import collect
 from analysis.collect import Run
+from analysis.formatting import fmt
 from gaitlab import runs
 
 NOMINAL = "nominal"
@@ -77,6 +78,7 @@ def robustness_rows(loaded: Sequence[Run]) -> list[dict[str, Any]]:
             "mean_final_x_m": collect.finite_mean(final_x), "mean_final_x_m_ci_low": x_low, "mean_final_x_m_ci_high": x_high,
             "successes": successes, "success_rate": successes / n if n else math.nan,
             "success_rate_ci_low": low, "success_rate_ci_high": high,
+            "median_cost_of_transport": collect.median_cost_of_transport(frames),
         })
     return rows
 
@@ -84,7 +86,7 @@ def robustness_rows(loaded: Sequence[Run]) -> list[dict[str, Any]]:
 def robustness_markdown(rows: list[dict[str, Any]]) -> str:
     """Markdown of the robustness table."""
     headers = ["Table", "Method", "Trained with", "Evaluation", "Evaluated with", "Policy", "Seeds", "Trials",
-               "Mean final pose [m]", "Success rate [95% Wilson]"]
+               "Mean final pose [m]", "Success rate [95% Wilson]", "Median CoT"]
     lines = ["| " + " | ".join(headers) + " |", "|" + "---|" * len(headers)]
     for r in rows:
         pose = f"{r['mean_final_x_m']:.2f}"
@@ -94,8 +96,8 @@ def robustness_markdown(rows: list[dict[str, Any]]) -> str:
                    f"[{100 * r['success_rate_ci_low']:.0f}%, {100 * r['success_rate_ci_high']:.0f}%]")
         lines.append("| " + " | ".join([r["table"], collect.METHOD_LABELS.get(r["method"], r["method"]), r["trained_with"],
                                          r["evaluation"], r["evaluated_with"], r["policy"], r["seeds"], str(r["trials"]),
-                                         pose, success]) + " |")
+                                         pose, success, fmt(r["median_cost_of_transport"])]) + " |")
     note = ("Each run's nominal evaluation (as trained) beside its robustness evaluations (task=evaluate eval.tag=...); "
             "seeds pooled per row: final pose is the mean over seeds (95 % percentile bootstrap), success pools the "
-            "trials (95 % Wilson).")
+            "trials (95 % Wilson); CoT: median cost of transport of the pooled trials that moved more than 0.1 m.")
     return "\n\n".join(["### Robustness", "\n".join(lines), note])

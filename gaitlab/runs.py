@@ -31,6 +31,7 @@ TRIAL_COLUMNS = (
     "duration_s",
     "return",
     "cost_of_transport",
+    "energy_j",
 )
 MONITOR_COLUMNS = ("r", "l", "t", "timesteps", "x_m", "reached_goal", "fell")
 _CHECKPOINT = re.compile(r"^model_(\d+)_steps\.zip$")

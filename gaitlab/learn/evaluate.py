@@ -146,9 +146,9 @@ def run_trial(env: LocomotionEnv, act: ActionFn, normalizer: VecNormalize, seed:
         "duration_s": round(info["t_s"], 4),
         "return": round(total_reward, 3),
         "cost_of_transport": round(energy_j / (mass_kg * GRAVITY_MPS2 * distance), 4) if distance > 0.1 else math.nan,
+        "energy_j": round(energy_j, 3),
     }
     if physics:  # randomised physics or a push: what this trial drew, as extra columns
-        row["energy_j"] = round(energy_j, 3)
         row.update({f"drawn_{key}": value for key, value in physics.items()})
     return row, (np.array(numeric, dtype=np.float64), terrain)
 

@@ -206,15 +206,15 @@ def ppo_and_sac(tmp_path: Path) -> Path:
     for seed in (0, 1):
         _copy_run(f"table_4_3/plain-cpg_mod/seed={seed}", tmp_path / "ppo" / f"seed={seed}")
     _sac_copy("table_4_3/plain-cpg_mod/seed=0", tmp_path / "sac" / "seed=0",
-              TRIALS_HEADER + "0,1000000,10.0,0.1,True,20.0,False,20.0,1.0,1.0\n"
-                              "1,1000001,4.0,0.1,False,,True,8.0,1.0,1.0\n",
+              TRIALS_HEADER + "0,1000000,10.0,0.1,True,20.0,False,20.0,1.0,0.5\n"
+                              "1,1000001,4.0,0.1,False,,True,8.0,1.0,0.9\n",
               MONITOR_HEADER + "1,100,10.0,1000,0.5,False,True\n1,100,20.0,2000,10.0,True,False\n"
                                "1,100,30.0,3000,10.0,True,False\n",
               timesteps=4000, seconds=40.0)
     _sac_copy("table_4_3/plain-cpg_mod/seed=1", tmp_path / "sac" / "seed=1",
-              TRIALS_HEADER + "0,1000000,10.0,0.1,True,30.0,False,30.0,1.0,1.0\n"
-                              "1,1000001,10.0,0.1,True,40.0,False,40.0,1.0,1.0\n"
-                              "2,1000002,4.0,-0.3,False,,True,8.0,1.0,1.0\n",
+              TRIALS_HEADER + "0,1000000,10.0,0.1,True,30.0,False,30.0,1.0,0.6\n"
+                              "1,1000001,10.0,0.1,True,40.0,False,40.0,1.0,0.7\n"
+                              "2,1000002,4.0,-0.3,False,,True,8.0,1.0,\n",
               MONITOR_HEADER + "1,100,15.0,1000,0.5,False,True\n1,100,30.0,2000,0.5,False,True\n"
                                "1,100,45.0,3000,10.0,True,False\n1,100,60.0,4000,10.0,True,False\n",
               timesteps=6000, seconds=30.0)
@@ -232,6 +232,7 @@ def test_runs_of_two_algorithms_get_an_algorithm_column_and_rows_of_their_own(pp
     assert (sac["trials"], sac["successes"]) == (5, 3)
     assert sac["mean_final_x_m"] == pytest.approx((7.0 + 8.0) / 2)  # seed means (10+4)/2 and (10+10+4)/3
     assert sac["mean_goal_time_s"] == pytest.approx((20.0 + 35.0) / 2)
+    assert sac["median_cost_of_transport"] == pytest.approx(0.65)  # pooled finite values 0.5, 0.9, 0.6, 0.7
     assert sac["mean_abs_final_y_m"] == pytest.approx((0.1 + (0.1 + 0.1 + 0.3) / 3) / 2, abs=1e-6)  # |y|, seed means
     assert "| Method | Algorithm | Eval policy |" in (out / "table_4_3.md").read_text()
     assert "| SAC+CPG+mod | SAC | deterministic, best model |" in (out / "table_4_3.md").read_text()
