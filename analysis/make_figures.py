@@ -279,7 +279,8 @@ def final_position_histograms(groups: Sequence[Group], table: str, figure: str, 
 
 
 def best_trace(groups: Sequence[Group], tables: Sequence[str]) -> tuple[Run, pd.DataFrame, bool]:
-    """The cpg_mod run whose recorded trial reached the goal fastest (else the longest trial)."""
+    """A cpg_mod run's recorded trial: one that reached the goal if any table has one (the first
+    such table in ``tables``, then the fastest), else the longest trial."""
     candidates = []
     for table in tables:
         for group in groups:
@@ -294,9 +295,7 @@ def best_trace(groups: Sequence[Group], tables: Sequence[str]) -> tuple[Run, pd.
                 # evaluate.py records the fastest successful trial if any, else the longest
                 goal_time = float(trials.loc[reached, "goal_time_s"].min()) if reached.any() else math.inf
                 duration = float(trials["duration_s"].max())
-                candidates.append(((not reached.any(), goal_time, -duration, tables.index(table), run.name), run))
-        if candidates:
-            break
+                candidates.append(((not reached.any(), tables.index(table), goal_time, -duration, run.name), run))
     if not candidates:
         commands = " or ".join(collect.TABLES[t].command for t in tables)
         raise Skip(f"no finished cpg_mod run with eval/trace.csv; produce them with: {commands}")

@@ -351,3 +351,19 @@ def test_a_trace_that_disagrees_with_the_regenerated_path_places_only_its_own_tr
     [loaded] = collect.load_runs([tmp_path])
     placed = falls.run_places(loaded)
     assert (placed.trials, placed.places, placed.fell, placed.checked) == (3, ["unplaced", "ramp end"], 2, False)
+
+
+def test_slope_gait_figures_take_a_successful_trial_from_any_table(tmp_path):
+    """Figures 4.7/4.8 prefer Table 4.5's runs, but not a failed one over Table 4.7's success."""
+    for table in ("table_4_5", "table_4_7"):
+        _copy_run(f"{table}/slope-cpg_mod/seed=0", tmp_path / table / "slope-cpg_mod" / "seed=0")
+    groups = [g for groups in collect.group_runs(collect.load_runs([tmp_path])).values() for g in groups]
+    run, _, success = make_figures.best_trace(groups, ("table_4_5", "table_4_7"))
+    assert collect.table_of(run) == "table_4_5" and not success  # both failed: the first table's
+    trials_csv = tmp_path / "table_4_7" / "slope-cpg_mod" / "seed=0" / "eval" / "trials.csv"
+    trials = pd.read_csv(trials_csv)
+    trials.loc[1, ["reached_goal", "goal_time_s"]] = [True, 0.2]
+    trials.to_csv(trials_csv, index=False)
+    groups = [g for groups in collect.group_runs(collect.load_runs([tmp_path])).values() for g in groups]
+    run, _, success = make_figures.best_trace(groups, ("table_4_5", "table_4_7"))
+    assert collect.table_of(run) == "table_4_7" and success
