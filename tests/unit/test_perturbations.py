@@ -87,6 +87,28 @@ def test_randomised_physics_is_drawn_in_range_applied_recorded_and_seeded():
         env.close()
 
 
+def test_randomised_gain_latency_and_ramp_pitch_are_drawn_in_range_applied_and_recorded():
+    cfg = load_config(["method=cpg", "env.randomize.position_gain=[0.1,0.3]", "env.randomize.latency_steps=[1,4]"])
+    env = LocomotionEnv(cfg)
+    try:
+        for seed in range(4):
+            drawn = env.reset(seed=seed)[1]["episode_physics"]
+            assert 0.1 <= drawn["position_gain"] <= 0.3
+            gains = env.robot._position_gains  # every controlled joint (hips, knees, abductions)
+            assert len(gains) == 12 and gains == [pytest.approx(drawn["position_gain"])] * 12
+            assert drawn["latency_steps"] in (1, 2, 3, 4) and env._delay.steps == drawn["latency_steps"]
+    finally:
+        env.close()
+    slope = LocomotionEnv(load_config(["env=slope", "env.vision=false", "method=cpg",
+                                       "env.randomize.ramp_pitch_deg=[12,14]"]))
+    try:
+        slope.reset(seed=0)
+        pitches = [abs(seg.pitch_deg) for seg in slope.segments if seg.kind == "ramp"]
+        assert pitches and all(12.0 - 1e-6 <= pitch <= 14.0 + 1e-6 for pitch in pitches)  # not the thesis's 5-10°
+    finally:
+        slope.close()
+
+
 def test_actuation_delay_sends_the_targets_of_k_steps_ago():
     delay = ActuationDelay()
     delay.reset(2, np.zeros(8))
