@@ -171,3 +171,11 @@ def test_table_presets_carry_the_issues_budgets(experiment, env, vision, budget)
     cfg = load_config([f"experiment={experiment}", "method=cpg_mod"])
     assert (cfg.env.name, cfg.env.vision, cfg.train.total_timesteps) == (env, vision, budget)
     assert cfg.experiment_name == experiment
+
+
+def test_the_basin_screen_is_round_2_cut_to_half_a_million_steps():
+    screen = load_config(["experiment=ablation_screen", "ablation=start_stand"])
+    full = load_config(["experiment=ablation_cpg", "ablation=start_stand"])
+    assert (screen.experiment_name, screen.train.total_timesteps, screen.eval.episodes) == ("ablation_screen", 500_000, 10)
+    assert screen.env == full.env and screen.ppo == full.ppo and screen.method == full.method
+    assert screen.train.n_envs == full.train.n_envs == 1 and screen.env.start_pose == "stand"
