@@ -1,0 +1,6 @@
+- ablation=start_stand
+- method=cpg
+- seed=12
+- experiment=ablation_screen
+- train.update_threads=1
+- train.progress_bar=False

@@ -1,0 +1,6 @@
+- ablation=start_stand
+- method=cpg
+- seed=13
+- experiment=ablation_screen
+- train.update_threads=1
+- train.progress_bar=False
