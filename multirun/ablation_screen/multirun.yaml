@@ -118,13 +118,13 @@ hydra:
     - experiment=ablation_screen
     - method=cpg
     - train.update_threads=1
-    - ablation=fall_penalty_x5
-    - seed=10
+    - ablation=default
+    - seed=13
     - train.progress_bar=false
   job:
     name: gaitlab
     chdir: false
-    override_dirname: ablation=fall_penalty_x5,experiment=ablation_screen,method=cpg,seed=10,train.progress_bar=false,train.update_threads=1
+    override_dirname: ablation=default,experiment=ablation_screen,method=cpg,seed=13,train.progress_bar=false,train.update_threads=1
     id: ???
     num: ???
     config_name: config
@@ -154,7 +154,7 @@ hydra:
       perturb: null
       policy: null
       experiment: ablation_screen
-      ablation: fall_penalty_x5
+      ablation: default
       collect: default
       vae: default
       algo: ppo
@@ -172,7 +172,7 @@ hydra:
       hydra/output: default
   verbose: false
 task: train
-seed: 10
+seed: 13
 env:
   name: plain
   goal_m: 10.0
@@ -210,7 +210,7 @@ env:
     - 1.0
     falling_pitch_rate_radps: 2.0
     penalty: time
-    penalty_scale: 5000.0
+    penalty_scale: 1000.0
     energy_weight: 0.0
     v_max_mps: null
   camera:
@@ -425,7 +425,7 @@ video:
   overlay: true
   progress_bar: true
 experiment_name: ablation_screen
-variant: fall_penalty_x5
+variant: default
 run_dir: outputs/${env.name}-${method.name}${algo.dir_suffix}/seed=${seed}
 overwrite: false
 collect:
