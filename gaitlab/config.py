@@ -227,6 +227,10 @@ class PushConfig:
         _require(self.duration_s > 0, "env.push.duration_s", "must be positive")
         _check_optional_range("env.push.time_s", self.time_s, low=0.0)  # [t, t]: a fixed time
 
+    @property
+    def active(self) -> bool:
+        return self.impulse_ns > 0
+
 
 @dataclass
 class EnvConfig:

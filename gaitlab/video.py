@@ -154,7 +154,7 @@ def active_perturbations(env_cfg: Any) -> list[str]:
         names.append("sensor noise")
     if env_cfg.randomize.active:
         names.append("randomised physics")
-    if env_cfg.push.impulse_ns > 0:
+    if env_cfg.push.active:
         names.append(f"push {env_cfg.push.impulse_ns:g} N·s")
     return names
 

@@ -111,7 +111,7 @@ class LocomotionEnv(gym.Env):
         self._payload = (disturbances.Payload(self.client, self.robot.body)
                          if env_cfg.randomize.payload_kg is not None else None)
         self._delay = ActuationDelay()
-        self._push = disturbances.Push(env_cfg.push) if env_cfg.push.impulse_ns > 0 else None
+        self._push = disturbances.Push(env_cfg.push) if env_cfg.push.active else None
         self.episode_physics: dict[str, float] = {}
 
     # -- gymnasium API -----------------------------------------------------------------

@@ -259,8 +259,7 @@ def evaluation_env(cfg: Config):
         env_cfg = dataclasses.replace(env_cfg, eval_time_limit_s=cfg.eval.time_limit_s)
     for key in ("noise", "randomize", "push"):
         override = getattr(cfg.eval, key)
-        active = override.impulse_ns > 0 if key == "push" else override.active
-        if active or not cfg.eval.inherit_perturbations:
+        if override.active or not cfg.eval.inherit_perturbations:
             env_cfg = dataclasses.replace(env_cfg, **{key: override})
     return env_cfg
 

@@ -147,8 +147,8 @@ def test_issue_13_training_presets_change_only_what_they_study(experiment, env, 
 def test_every_robustness_setting_names_itself_and_perturbs_only_the_evaluation(name):
     cfg = load_config(["task=evaluate", f"perturb={name}"])
     assert cfg.eval.tag
-    assert cfg.eval.noise.active or cfg.eval.randomize.active or cfg.eval.push.impulse_ns > 0
-    assert not (cfg.env.noise.active or cfg.env.randomize.active or cfg.env.push.impulse_ns > 0)
+    assert cfg.eval.noise.active or cfg.eval.randomize.active or cfg.eval.push.active
+    assert not (cfg.env.noise.active or cfg.env.randomize.active or cfg.env.push.active)
 
 
 def test_algorithm_sweeps_put_each_algorithm_in_its_own_sweep_directory():
