@@ -459,7 +459,8 @@ class AlgoConfig:
     thesis §4.2) from the off-policy keys below, whose sources conf/algo/*.yaml give.
 
     ``train_freq`` counts vector-env steps (each is ``train.n_envs`` transitions) and
-    ``gradient_steps`` updates per training phase (-1: one per transition collected);
+    ``gradient_steps`` updates per training phase (-1: one per ``transitions_per_gradient_step``
+    transitions collected, so the update-to-data ratio holds at any env count);
     ``gamma`` is the discount. ``dir_suffix`` follows the method in run directory names
     (``plain-cpg_mod-sac/seed=0``), so a sweep over algorithms keeps each run apart; PPO's
     is empty, the thesis's layout.
@@ -475,6 +476,7 @@ class AlgoConfig:
     gamma: float = 0.99
     train_freq: int = 8
     gradient_steps: int = 64
+    transitions_per_gradient_step: int = 1
     net_arch: list[int] = field(default_factory=lambda: [400, 300])
     ent_coef: str = "auto"
     use_sde: bool = True
@@ -496,7 +498,9 @@ class AlgoConfig:
         _require(0 < self.gamma <= 1, "algo.gamma", "the discount factor must be in (0, 1]")
         _require(self.train_freq > 0, "algo.train_freq", "must be positive (vector-env steps)")
         _require(self.gradient_steps != 0 and self.gradient_steps >= -1, "algo.gradient_steps",
-                 "must be positive, or -1 (as many as transitions collected)")
+                 "must be positive, or -1 (one per algo.transitions_per_gradient_step transitions collected)")
+        _require(self.transitions_per_gradient_step > 0, "algo.transitions_per_gradient_step",
+                 "must be positive (1: SB3's gradient_steps=-1, one update per transition)")
         _require(len(self.net_arch) > 0 and min(self.net_arch) > 0, "algo.net_arch", "needs positive layer sizes")
         _require(self.ent_coef == "auto" or self.ent_coef.replace(".", "", 1).isdigit() or self.ent_coef.startswith("auto_"),
                  "algo.ent_coef", f"must be auto, auto_<init> or a number, got {self.ent_coef!r}")

@@ -10,7 +10,12 @@ learning_starts: 10000
 tau: 0.02
 gamma: 0.99          # zoo: 0.98, a 50-step horizon; at 500 Hz that is 0.1 s, so the thesis's PPO value
 train_freq: 8        # zoo: 8 steps of 1 env; here 8 vector steps of train.n_envs envs (64 transitions with 8)
-gradient_steps: -1   # zoo: 8 per 8 transitions; -1 (SB3: one per transition collected) keeps that at any env count
+gradient_steps: -1   # -1: one update per transitions_per_gradient_step transitions, at any env count
+# zoo: one update per transition, i.e. ~60 per simulated second, as its PyBullet envs act every
+# 0.0165 s. At the thesis's 500 Hz one per 8 transitions keeps ~60 per simulated second (62.5).
+# Measured here (one core shared with two trainings): 31 ms per update, so one per transition
+# would make 10^6 steps take ~9 h; one per 8 takes ~1 h.
+transitions_per_gradient_step: 8
 net_arch: [400, 300]
 ent_coef: auto
 use_sde: true

@@ -11,7 +11,10 @@ learning_starts: 10000
 tau: 0.005           # SB3 default (the zoo file leaves it)
 gamma: 0.99
 train_freq: 125      # zoo: 1000 steps of 1 env; here 125 vector steps (1000 transitions with 8 envs)
-gradient_steps: -1   # zoo: 1000 per 1000 transitions; -1 (SB3: one per transition collected) at any env count
+gradient_steps: -1   # -1: one update per transitions_per_gradient_step transitions, at any env count
+# zoo: one update per transition at its envs' 0.0165 s step (~60 per simulated second); at 500 Hz
+# one per 8 transitions keeps that rate (as conf/algo/sac.yaml; 15 ms per update measured here).
+transitions_per_gradient_step: 8
 net_arch: [400, 300]
 action_noise_std: 0.1  # Gaussian exploration noise, in units of the action Box's half-range
 policy_delay: 2

@@ -58,13 +58,22 @@ def build_ppo(cfg: Config, venv: VecNormalize) -> PPO:
     )
 
 
+def gradient_steps(cfg: Config) -> int:
+    """Updates per training phase: ``algo.gradient_steps``, or for -1 one per
+    ``algo.transitions_per_gradient_step`` of the ``train_freq x n_envs`` transitions collected."""
+    algo = cfg.algo
+    if algo.gradient_steps != -1:
+        return algo.gradient_steps
+    return max(1, algo.train_freq * cfg.train.n_envs // algo.transitions_per_gradient_step)
+
+
 def build_off_policy(cfg: Config, venv: VecNormalize) -> Union[SAC, TD3]:
     """SAC or TD3 with ``algo.*`` (conf/algo/sac.yaml, td3.yaml)."""
     algo = cfg.algo
     common = dict(
         learning_rate=algo.learning_rate, buffer_size=algo.buffer_size, batch_size=algo.batch_size,
         learning_starts=algo.learning_starts, tau=algo.tau, gamma=algo.gamma, train_freq=algo.train_freq,
-        gradient_steps=algo.gradient_steps, seed=cfg.seed, device="cpu", verbose=0,
+        gradient_steps=gradient_steps(cfg), seed=cfg.seed, device="cpu", verbose=0,
     )
     if algo.name == "sac":
         return SAC("MlpPolicy", venv, ent_coef=algo.ent_coef, use_sde=algo.use_sde,
