@@ -64,6 +64,10 @@ class SimConfig:
     motor_max_force_nm: float = 30.0
     gravity_mps2: float = 9.81
     lores_meshes: bool = False
+    # Abduction (coronal) joints: held at 0 by POSITION_CONTROL at motor_max_force_nm (DESIGN
+    # §4.8), or, false, never commanded, as in the thesis code: PyBullet's default joint motor
+    # (zero target velocity) is then all that holds them.
+    hold_abduction: bool = True
 
     def __post_init__(self) -> None:
         _require(self.frequency_hz > 0, "sim.frequency_hz", "must be positive (thesis: 500)")

@@ -72,11 +72,13 @@ class Laikago:
             flags=flags,
             physicsClientId=client,
         )
-        self._joints = list(ABDUCTION_JOINTS + MOTOR_JOINTS)
+        # the commanded joints: abduction (targets 0) unless left to PyBullet's default motor
+        self._joints = list(ABDUCTION_JOINTS + MOTOR_JOINTS) if cfg.hold_abduction else list(MOTOR_JOINTS)
         self.max_force_nm = cfg.motor_max_force_nm
         self._forces = [cfg.motor_max_force_nm] * len(self._joints)
         self._position_gains: Optional[list[float]] = None  # None: pybullet's default gain
         self._targets = [0.0] * len(self._joints)  # abduction targets stay 0
+        self._first_motor = len(self._joints) - len(MOTOR_JOINTS)
         self._motor_joints = list(MOTOR_JOINTS)
         self.state = RobotState()
         self.total_mass_kg = sum(
@@ -109,9 +111,10 @@ class Laikago:
         self.command(motor_angles_rad)
 
     def command(self, motor_targets_rad: np.ndarray) -> None:
-        """Send position targets (URDF space, rad) to the 8 motors; abduction held at 0."""
+        """Send position targets (URDF space, rad) to the 8 motors; abduction held at 0 unless
+        ``sim.hold_abduction`` is false."""
         targets = self._targets
-        targets[4:] = motor_targets_rad.tolist()
+        targets[self._first_motor:] = motor_targets_rad.tolist()
         if self._position_gains is None:
             p.setJointMotorControlArray(
                 self.body,

@@ -213,6 +213,27 @@ def test_start_pose_stand_is_the_thesis_codes_start(make_env):
         load_config(["env.start_pose=crouch"])
 
 
+def test_abduction_is_held_at_zero_unless_left_to_pybullets_default_motor(make_env):
+    """sim.hold_abduction=false (the thesis code) never commands the abduction joints: displaced,
+    they stay where they are (the default motor's zero velocity); held, they return to 0."""
+    import pybullet as p
+
+    from gaitlab.sim.robot import ABDUCTION_JOINTS
+
+    angles = {}
+    for hold in (True, False):
+        env = make_env("plain", "cpg", f"sim.hold_abduction={str(hold).lower()}")
+        env.reset(seed=3)
+        robot = env.unwrapped.robot
+        for joint in ABDUCTION_JOINTS:
+            p.resetJointState(robot.body, joint, 0.15, 0.0, physicsClientId=robot.client)
+        for _ in range(100):
+            env.step(env.action_space.low)
+        angles[hold] = [p.getJointState(robot.body, j, physicsClientId=robot.client)[0] for j in ABDUCTION_JOINTS]
+    assert np.allclose(angles[True], 0.0, atol=0.01)
+    assert np.allclose(angles[False], 0.15, atol=0.01)
+
+
 def test_evaluation_mode_allows_forty_seconds(make_env):
     assert make_env("plain", "cpg", evaluation=True).max_steps == 20000
     assert make_env("plain", "cpg").max_steps == 5000
