@@ -10,8 +10,9 @@ they pay, over many episodes. A difference here is a difference of the envs.
     python analysis/reference/untrained_episodes.py --env gaitlab
     python analysis/reference/untrained_episodes.py --env gaitlab --set env.start_pose=stand
 
-Each run prints one CSV row per episode (``--out``) and a summary line. Run the two envs in
-separate processes: the code drives PyBullet's default client.
+Each run prints a summary line and writes one CSV row per episode (``--out``); run the two
+envs in separate processes (the code drives PyBullet's default client). ``--compare DIR``
+tabulates every ``DIR/*.csv`` against ``DIR/code.csv`` (Mann-Whitney U on episode length).
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ import numpy as np
 import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path.insert(1, str(Path(__file__).resolve().parents[2]))  # the repository: analysis.formatting
 
 Step = Callable[[np.ndarray], tuple[float, bool]]
 
@@ -86,15 +88,42 @@ def summary(frame: pd.DataFrame) -> str:
             f"quartiles {q1:.0f} / {median:.0f} / {q3:.0f}; return mean {frame['return'].mean():.0f}")
 
 
+def compare(directory: Path, reference: str = "code") -> pd.DataFrame:
+    """Episode-length statistics of each ``directory/*.csv``, tested against ``reference``."""
+    from scipy.stats import mannwhitneyu
+
+    frames = {path.stem: pd.read_csv(path) for path in sorted(directory.glob("*.csv"))}
+    if reference not in frames:
+        raise SystemExit(f"--compare: {directory / (reference + '.csv')} is missing; write it with --env code --out")
+    rows = []
+    for name, frame in frames.items():
+        length = frame["length"]
+        rows.append({"setup": name, "episodes": len(frame), "mean length": round(length.mean()),
+                     "median length": round(length.median()), "share > 1,500 steps": round((length > 1500).mean(), 3),
+                     "mean return": round(frame["return"].mean()),
+                     f"p vs {reference} (length)": round(mannwhitneyu(length, frames[reference]["length"]).pvalue, 4)})
+    return pd.DataFrame(rows)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--env", choices=("code", "gaitlab"), required=True)
+    parser.add_argument("--env", choices=("code", "gaitlab"))
+    parser.add_argument("--compare", type=Path, help="tabulate the episode CSVs of this directory instead")
     parser.add_argument("--code-dir", type=Path, help="a checkout of the thesis code (for --env code)")
     parser.add_argument("--set", nargs="*", default=[], help="gaitlab config overrides (for --env gaitlab)")
     parser.add_argument("--episodes", type=int, default=150)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--out", type=Path, help="write one row per episode here (CSV)")
     args = parser.parse_args(argv)
+    if args.compare is not None:
+        from analysis.formatting import markdown_table
+
+        table = compare(args.compare)
+        print(markdown_table(list(table.columns), [[f"{v:,}" if isinstance(v, int) else str(v) for v in row]
+                                                   for row in table.itertuples(index=False)]))
+        return 0
+    if args.env is None:
+        parser.error("give --env code|gaitlab, or --compare DIR")
     if args.env == "code" and args.code_dir is None:
         parser.error("--env code needs --code-dir (git archive d6d5d8d environments agents utils | tar -x -C DIR)")
     if args.env == "code":

@@ -19,6 +19,6 @@ eval:
 hydra:
   sweeper:
     params:
-      ablation: default,start_stand,fall_penalty_x5
+      ablation: default,start_stand,fall_penalty_x5,code_start
       method: cpg
       seed: 10,11,12,13,14,15
