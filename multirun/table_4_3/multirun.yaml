@@ -117,13 +117,13 @@ hydra:
     - experiment=table_4_3
     - train.total_timesteps=3000000
     - train.update_threads=1
-    - method=cpg
+    - method=cpg_mod
     - seed=1
     - train.progress_bar=false
   job:
     name: gaitlab
     chdir: false
-    override_dirname: experiment=table_4_3,method=cpg,seed=1,train.progress_bar=false,train.total_timesteps=3000000,train.update_threads=1
+    override_dirname: experiment=table_4_3,method=cpg_mod,seed=1,train.progress_bar=false,train.total_timesteps=3000000,train.update_threads=1
     id: ???
     num: ???
     config_name: config
@@ -157,7 +157,7 @@ hydra:
       vae: default
       algo: ppo
       ppo: plain
-      method: cpg
+      method: cpg_mod
       env: plain
       hydra/env: default
       hydra/callbacks: null
@@ -242,7 +242,7 @@ env:
     - 6.0
     direction_deg: 90.0
 method:
-  name: cpg
+  name: cpg_mod
   residual_rad: 0.1
   action_mapping: clip
   residual_mapping: code
