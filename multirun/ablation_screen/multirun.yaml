@@ -10,7 +10,7 @@ hydra:
     _target_: hydra._internal.core_plugins.basic_sweeper.BasicSweeper
     max_batch_size: null
     params:
-      ablation: default,start_stand,fall_penalty_x5
+      ablation: default,start_stand,fall_penalty_x5,code_start
       method: cpg
       seed: 10,11,12,13,14,15
   help:
@@ -118,13 +118,13 @@ hydra:
     - experiment=ablation_screen
     - method=cpg
     - train.update_threads=1
-    - ablation=default
-    - seed=13
+    - ablation=code_start
+    - seed=10
     - train.progress_bar=false
   job:
     name: gaitlab
     chdir: false
-    override_dirname: ablation=default,experiment=ablation_screen,method=cpg,seed=13,train.progress_bar=false,train.update_threads=1
+    override_dirname: ablation=code_start,experiment=ablation_screen,method=cpg,seed=10,train.progress_bar=false,train.update_threads=1
     id: ???
     num: ???
     config_name: config
@@ -154,7 +154,7 @@ hydra:
       perturb: null
       policy: null
       experiment: ablation_screen
-      ablation: default
+      ablation: code_start
       collect: default
       vae: default
       algo: ppo
@@ -172,7 +172,7 @@ hydra:
       hydra/output: default
   verbose: false
 task: train
-seed: 13
+seed: 10
 env:
   name: plain
   goal_m: 10.0
@@ -185,7 +185,7 @@ env:
   random_cpg_init: true
   clip_observations: false
   time_limit_terminal: false
-  start_pose: pattern
+  start_pose: stand
   vision: false
   latent_dim: 16
   latent_every_steps: 50
@@ -297,6 +297,7 @@ sim:
   motor_max_force_nm: 30.0
   gravity_mps2: 9.81
   lores_meshes: false
+  hold_abduction: false
 control:
   action_repeat: 1
 ppo:
@@ -331,6 +332,7 @@ algo:
   gamma: 0.99
   train_freq: 8
   gradient_steps: 64
+  transitions_per_gradient_step: 1
   net_arch:
   - 400
   - 300
@@ -425,7 +427,7 @@ video:
   overlay: true
   progress_bar: true
 experiment_name: ablation_screen
-variant: default
+variant: code_start
 run_dir: outputs/${env.name}-${method.name}${algo.dir_suffix}/seed=${seed}
 overwrite: false
 collect:
