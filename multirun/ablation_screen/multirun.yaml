@@ -119,12 +119,12 @@ hydra:
     - method=cpg
     - train.update_threads=1
     - ablation=code_start
-    - seed=10
+    - seed=14
     - train.progress_bar=false
   job:
     name: gaitlab
     chdir: false
-    override_dirname: ablation=code_start,experiment=ablation_screen,method=cpg,seed=10,train.progress_bar=false,train.update_threads=1
+    override_dirname: ablation=code_start,experiment=ablation_screen,method=cpg,seed=14,train.progress_bar=false,train.update_threads=1
     id: ???
     num: ???
     config_name: config
@@ -172,7 +172,7 @@ hydra:
       hydra/output: default
   verbose: false
 task: train
-seed: 10
+seed: 14
 env:
   name: plain
   goal_m: 10.0
