@@ -258,6 +258,10 @@ class EnvConfig:
     # Where an episode starts: `pattern` (gaitlab's first version: joints at the CPG's first
     # targets, base at 0.48 m) or `stand` (the thesis code's: hips 0, knees -0.7, base 0.47 m).
     start_pose: str = "pattern"
+    # The frame of the angular rates in the observation, the angular penalty and the falling
+    # flag: `body` (DESIGN §4.1) or `world` (the thesis code's getBaseVelocity rates; forward
+    # is world x here, so world roll/pitch/yaw rates are about x/y/z).
+    angular_rate_frame: str = "body"
     vision: bool = False
     latent_dim: int = 16
     latent_every_steps: int = 50
@@ -281,6 +285,8 @@ class EnvConfig:
         _require(self.start_pose in START_POSES, "env.start_pose",
                  f"unknown {self.start_pose!r}; choose one of {START_POSES}")
         _require(self.latent_every_steps > 0, "env.latent_every_steps", "must be positive (thesis: 50)")
+        _require(self.angular_rate_frame in ("body", "world"), "env.angular_rate_frame",
+                 f"unknown {self.angular_rate_frame!r}; choose body or world")
 
 
 @dataclass

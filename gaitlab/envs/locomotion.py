@@ -189,7 +189,7 @@ class LocomotionEnv(gym.Env):
                 env_cfg.reward,
                 dx_m=x - self._x_prev if not sim_error else 0.0,
                 dt_s=self.dt_s,
-                body_rate_radps=state.body_rate_radps if not sim_error else (0.0, 0.0, 0.0),
+                body_rate_radps=self._rates(state) if not sim_error else (0.0, 0.0, 0.0),
                 done=terminated or truncated,
                 reached_goal=reached_goal,
                 t_s=self._step * self.dt_s,
@@ -258,10 +258,14 @@ class LocomotionEnv(gym.Env):
         if self.latent_source is not None:
             self._latent[:] = self.latent_source(self.client, state)
 
+    def _rates(self, state: RobotState) -> np.ndarray:
+        """Roll, pitch, yaw rates in ``env.angular_rate_frame``."""
+        return state.world_rate_radps if self.cfg.env.angular_rate_frame == "world" else state.body_rate_radps
+
     def _observe(self, state: RobotState) -> np.ndarray:
         obs = self._obs
         obs[0:2] = state.rpy_rad[0:2]
-        obs[2:4] = state.body_rate_radps[0:2]
+        obs[2:4] = self._rates(state)[0:2]
         obs[4:12] = state.motor_angles_rad
         end = 12
         if self.uses_cpg:

@@ -45,6 +45,7 @@ class RobotState:
     velocity_mps: np.ndarray = field(default_factory=lambda: np.zeros(3))
     rpy_rad: np.ndarray = field(default_factory=lambda: np.zeros(3))
     body_rate_radps: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    world_rate_radps: np.ndarray = field(default_factory=lambda: np.zeros(3))
     motor_angles_rad: np.ndarray = field(default_factory=lambda: np.zeros(8))
     motor_velocities_radps: np.ndarray = field(default_factory=lambda: np.zeros(8))
     motor_torques_nm: np.ndarray = field(default_factory=lambda: np.zeros(8))
@@ -131,7 +132,7 @@ class Laikago:
             )
 
     def read(self) -> RobotState:
-        """Read base pose, body-frame rates and motor angles into :attr:`state`."""
+        """Read base pose, body- and world-frame rates and motor angles into :attr:`state`."""
         s = self.state
         position, quaternion = p.getBasePositionAndOrientation(self.body, physicsClientId=self.client)
         linear, angular = p.getBaseVelocity(self.body, physicsClientId=self.client)
@@ -141,6 +142,7 @@ class Laikago:
         # Body-frame angular velocity: R^T w (R row-major from the base quaternion).
         r = p.getMatrixFromQuaternion(quaternion)
         wx, wy, wz = angular
+        s.world_rate_radps[:] = angular
         s.body_rate_radps[:] = (
             r[0] * wx + r[3] * wy + r[6] * wz,
             r[1] * wx + r[4] * wy + r[7] * wz,

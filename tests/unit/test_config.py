@@ -97,7 +97,7 @@ def test_defaults_follow_the_thesis_code():
 @pytest.mark.parametrize("variant", ["default", "mapping_affine", "n_envs_32", "n_envs_1", "n_envs_8", "init_table", "phase_lead",
                                      "residual_centred", "angular_code", "angular_text", "corridor_code", "obs_clip",
                                      "start_stand", "time_limit_terminal", "gaitlab_v1", "fall_penalty_x5",
-                                     "abduction_free", "code_start"])
+                                     "abduction_free", "code_start", "rates_world"])
 def test_every_ablation_row_composes_and_names_itself(variant):
     cfg = load_config(["experiment=ablation_cpg", f"ablation={variant}", "method=cpg_mod"])
     assert cfg.variant == variant and cfg.experiment_name == "ablation_cpg_r2"

@@ -234,6 +234,27 @@ def test_abduction_is_held_at_zero_unless_left_to_pybullets_default_motor(make_e
     assert np.allclose(angles[False], 0.15, atol=0.01)
 
 
+@pytest.mark.parametrize("frame, expected", [("body", [0.0, -1.0, 0.0]), ("world", [1.0, 0.0, 0.0])])
+def test_angular_rates_are_read_in_the_configured_frame(make_env, frame, expected):
+    """Yawed 90 degrees and spinning about world x: in the body frame that is a (negative) pitch
+    rate, in the world frame (the thesis code's) a roll rate; the observation and the angular
+    penalty see the same rates."""
+    import pybullet as p
+
+    env = make_env("plain", "cpg", f"env.angular_rate_frame={frame}")
+    env.reset(seed=3)
+    robot = env.unwrapped.robot
+    p.resetBasePositionAndOrientation(robot.body, (0, 0, 1.0), p.getQuaternionFromEuler((0, 0, np.pi / 2)),
+                                      physicsClientId=robot.client)
+    p.resetBaseVelocity(robot.body, (0, 0, 0), (1.0, 0, 0), physicsClientId=robot.client)
+    state = robot.read()
+    rates = env.unwrapped._rates(state)
+    assert np.allclose(rates, expected, atol=1e-9)
+    assert np.allclose(env.unwrapped._observe(state)[2:4], expected[:2], atol=1e-6)
+    with pytest.raises(ConfigError, match="env.angular_rate_frame"):
+        load_config(["env.angular_rate_frame=imu"])
+
+
 def test_evaluation_mode_allows_forty_seconds(make_env):
     assert make_env("plain", "cpg", evaluation=True).max_steps == 20000
     assert make_env("plain", "cpg").max_steps == 5000
