@@ -118,13 +118,13 @@ hydra:
     - experiment=ablation_screen
     - method=cpg
     - train.update_threads=1
-    - ablation=code_start
-    - seed=14
+    - ablation=default
+    - seed=15
     - train.progress_bar=false
   job:
     name: gaitlab
     chdir: false
-    override_dirname: ablation=code_start,experiment=ablation_screen,method=cpg,seed=14,train.progress_bar=false,train.update_threads=1
+    override_dirname: ablation=default,experiment=ablation_screen,method=cpg,seed=15,train.progress_bar=false,train.update_threads=1
     id: ???
     num: ???
     config_name: config
@@ -154,7 +154,7 @@ hydra:
       perturb: null
       policy: null
       experiment: ablation_screen
-      ablation: code_start
+      ablation: default
       collect: default
       vae: default
       algo: ppo
@@ -172,7 +172,7 @@ hydra:
       hydra/output: default
   verbose: false
 task: train
-seed: 14
+seed: 15
 env:
   name: plain
   goal_m: 10.0
@@ -185,7 +185,8 @@ env:
   random_cpg_init: true
   clip_observations: false
   time_limit_terminal: false
-  start_pose: stand
+  start_pose: pattern
+  angular_rate_frame: body
   vision: false
   latent_dim: 16
   latent_every_steps: 50
@@ -297,7 +298,7 @@ sim:
   motor_max_force_nm: 30.0
   gravity_mps2: 9.81
   lores_meshes: false
-  hold_abduction: false
+  hold_abduction: true
 control:
   action_repeat: 1
 ppo:
@@ -427,7 +428,7 @@ video:
   overlay: true
   progress_bar: true
 experiment_name: ablation_screen
-variant: code_start
+variant: default
 run_dir: outputs/${env.name}-${method.name}${algo.dir_suffix}/seed=${seed}
 overwrite: false
 collect:

@@ -1,0 +1,6 @@
+- ablation=code_start
+- method=cpg
+- seed=15
+- experiment=ablation_screen
+- train.update_threads=1
+- train.progress_bar=False

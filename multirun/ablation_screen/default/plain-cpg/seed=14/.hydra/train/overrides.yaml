@@ -1,0 +1,6 @@
+- ablation=default
+- method=cpg
+- seed=14
+- experiment=ablation_screen
+- train.update_threads=1
+- train.progress_bar=False
