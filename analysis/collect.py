@@ -284,6 +284,7 @@ class Group:
     runs: list[Run]
     split: str = ""  # "key=value, ..." when the row's runs disagreed and were split
     algo: str = "ppo"  # learning algorithm of every run in the row
+    tag: str = ""  # a short name for a long split: the sweep directories that hold the row's runs
 
     @property
     def seeds(self) -> list[int]:
@@ -292,7 +293,8 @@ class Group:
     @property
     def label(self) -> str:
         base = method_label(self.key, self.algo)
-        return f"{base} ({self.split})" if self.split else base
+        short = self.tag or self.split
+        return f"{base} ({short})" if short else base
 
     @property
     def policy(self) -> str:
@@ -348,11 +350,30 @@ def split_by_config(table: str, key: str, members: Sequence[Run], algo: str = "p
             f"not pooled, one row per config",
             file=sys.stderr,
         )
+    # where the rows come from distinct sweep directories, those name a long split better
+    # (the evaluation policy has a column of its own, so it may tell two rows apart as well)
+    sweeps = [", ".join(sorted({sweep_directory(run) for run in bucket})) for bucket in buckets.values()]
+    policies = ["/".join(sorted({run.policy for run in bucket})) for bucket in buckets.values()]
+    by_sweep = len(set(zip(sweeps, policies))) == len(sweeps)
     groups = []
-    for bucket in buckets.values():
+    for bucket, sweep in zip(buckets.values(), sweeps):
         split = ", ".join(f"{k}={_format_value(bucket[0].flat.get(k))}" for k in differing)
-        groups.append(Group(table, key, _unique_seeds(table, key, bucket), split, algo))
+        tag = sweep if by_sweep and len(split) > SHORT_LABEL_CHARS else ""
+        groups.append(Group(table, key, _unique_seeds(table, key, bucket), split, algo, tag))
     return sorted(groups, key=lambda g: g.split)
+
+
+SHORT_LABEL_CHARS = 60  # splits longer than this are labelled by their sweep directory
+
+
+def sweep_directory(run: Run) -> str:
+    """The first directory of a run's path under the root it was found in (the sweep's,
+    e.g. ``table_4_3_v1``), or the run's own name when it lies directly there."""
+    try:
+        parts = run.root.relative_to(run.base).parts
+    except ValueError:
+        parts = (run.root.name,)
+    return parts[0] if len(parts) > 1 else run.root.name
 
 
 def _unique_seeds(table: str, key: str, bucket: list[Run]) -> list[Run]:

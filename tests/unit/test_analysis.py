@@ -104,6 +104,18 @@ def test_runs_whose_configs_differ_are_split_into_labelled_rows(tmp_path):
     assert (rows["n_seeds"] == 1).all()
 
 
+def test_rows_split_by_many_keys_are_labelled_by_their_sweep_directory(tmp_path):
+    _copy_run("table_4_3/plain-cpg/seed=0", tmp_path / "table_4_3" / "plain-cpg" / "seed=0")
+    old = _copy_run("table_4_3/plain-cpg/seed=1", tmp_path / "table_4_3_v1" / "plain-cpg" / "seed=1")
+    for dotted, value in (("ppo.learning_rate", 0.001), ("method.action_mapping", "affine"),
+                          ("env.clip_observations", True), ("cpg.init_ranges", None)):
+        _edit_config(old, dotted, value)
+    make_tables.main([str(tmp_path), "--out", str(tmp_path / "out")])
+    rows = pd.read_csv(tmp_path / "out" / "table_4_3.csv")
+    assert set(rows["label"]) == {"PPO+CPG (table_4_3)", "PPO+CPG (table_4_3_v1)"}
+    assert rows["split"].str.contains("method.action_mapping=affine").any()  # the keys stay in the table
+
+
 def test_seed_and_bookkeeping_keys_do_not_split_rows(tmp_path):
     a = _copy_run("table_4_3/plain-cpg/seed=0", tmp_path / "x" / "seed=0")
     b = _copy_run("table_4_3/plain-cpg/seed=1", tmp_path / "y" / "seed=1")
