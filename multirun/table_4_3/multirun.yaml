@@ -118,12 +118,12 @@ hydra:
     - train.total_timesteps=3000000
     - train.update_threads=1
     - method=cpg_mod
-    - seed=1
+    - seed=2
     - train.progress_bar=false
   job:
     name: gaitlab
     chdir: false
-    override_dirname: experiment=table_4_3,method=cpg_mod,seed=1,train.progress_bar=false,train.total_timesteps=3000000,train.update_threads=1
+    override_dirname: experiment=table_4_3,method=cpg_mod,seed=2,train.progress_bar=false,train.total_timesteps=3000000,train.update_threads=1
     id: ???
     num: ???
     config_name: config
@@ -170,7 +170,7 @@ hydra:
       hydra/output: default
   verbose: false
 task: train
-seed: 1
+seed: 2
 env:
   name: plain
   goal_m: 10.0
@@ -184,6 +184,7 @@ env:
   clip_observations: false
   time_limit_terminal: false
   start_pose: pattern
+  angular_rate_frame: body
   vision: false
   latent_dim: 16
   latent_every_steps: 50
@@ -295,6 +296,7 @@ sim:
   motor_max_force_nm: 30.0
   gravity_mps2: 9.81
   lores_meshes: false
+  hold_abduction: true
 control:
   action_repeat: 1
 ppo:
@@ -329,6 +331,7 @@ algo:
   gamma: 0.99
   train_freq: 8
   gradient_steps: 64
+  transitions_per_gradient_step: 1
   net_arch:
   - 400
   - 300
