@@ -13,7 +13,8 @@ train_freq: 8        # zoo: 8 steps of 1 env; here 8 vector steps of train.n_env
 gradient_steps: -1   # -1: one update per transitions_per_gradient_step transitions, at any env count
 # zoo: one update per transition, i.e. ~60 per simulated second, as its PyBullet envs act every
 # 0.0165 s. At the thesis's 500 Hz one per 8 transitions keeps ~60 per simulated second (62.5).
-# Measured here (one core shared with two trainings): 31 ms per update, so one per transition
+# Measured here by timing SAC.train(100 steps) in a throwaway script (one core shared with two
+# trainings; `task=bench` measures the SAC row end to end): 31 ms per update, so one per transition
 # would make 10^6 steps take ~9 h; one per 8 takes ~1 h.
 transitions_per_gradient_step: 8
 net_arch: [400, 300]

@@ -72,6 +72,7 @@ class LocomotionEnv(gym.Env):
 
         self.clip_observations = env_cfg.clip_observations
         self.time_limit_terminal = env_cfg.time_limit_terminal and not evaluation
+        self._world_rates = env_cfg.angular_rate_frame == "world"  # decided once, read every step
         self._init_low, self._init_high = cpg_init_bounds(cfg)
         cpg_low, cpg_high = CPG_OBS_LOW.copy(), CPG_OBS_HIGH.copy()
         if not self.clip_observations:  # the declared Box must hold every start gait
@@ -260,7 +261,7 @@ class LocomotionEnv(gym.Env):
 
     def _rates(self, state: RobotState) -> np.ndarray:
         """Roll, pitch, yaw rates in ``env.angular_rate_frame``."""
-        return state.world_rate_radps if self.cfg.env.angular_rate_frame == "world" else state.body_rate_radps
+        return state.world_rate_radps if self._world_rates else state.body_rate_radps
 
     def _observe(self, state: RobotState) -> np.ndarray:
         obs = self._obs
