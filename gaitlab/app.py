@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import logging
 import sys
 from pathlib import Path
 
@@ -13,6 +14,8 @@ from hydra.types import RunMode
 from omegaconf import DictConfig
 
 from gaitlab.config import CONF_DIR, Config, ConfigError, register_configs, to_config
+
+log = logging.getLogger(__name__)
 
 
 def in_sweep() -> bool:
@@ -37,7 +40,7 @@ def run_train(cfg: Config) -> dict[str, float]:
 
     root = resolve_run_dir(cfg)
     if in_sweep() and is_done(root) and not cfg.overwrite and not wants_more_steps(cfg, root):
-        print(f"gaitlab: skipping finished run {root} (add overwrite=true to redo it)")
+        log.info(f"skipping finished run {root} (add overwrite=true to redo it)")
         return {}
     cfg = dataclasses.replace(cfg, run_dir=str(root))
     train(cfg, root)
@@ -46,8 +49,8 @@ def run_train(cfg: Config) -> dict[str, float]:
     update_meta(root, status="finished", evaluation=summary, evaluations=summaries)
     mark_done(root)
     for one in summaries.values():
-        print(f"{cfg.env.name}-{cfg.method.name} seed={cfg.seed}: {format_summary(one)}")
-    print(f"run directory: {root}")
+        log.info(f"{cfg.env.name}-{cfg.method.name} seed={cfg.seed}: {format_summary(one)}")
+    log.info(f"run directory: {root}")
     return summary
 
 
@@ -85,7 +88,7 @@ def run_evaluate(cfg: Config) -> dict[str, float]:
                 f"run_dir: {paths.root} already has the evaluations {', '.join(done)}; add overwrite=true to replace "
                 f"them, or name another policy in eval.extra_policies"
             )
-        print(f"gaitlab: keeping the existing evaluations {', '.join(done)} (overwrite=true redoes them)")
+        log.info(f"keeping the existing evaluations {', '.join(done)} (overwrite=true redoes them)")
     summaries = evaluate(run_cfg, root, skip=() if cfg.overwrite else tuple(done), out_root=out_root)
     merged = {**(recorded.get("evaluations") or {}), **summaries}
     main = merged.get(policies[0]) or next(iter(summaries.values()))
@@ -98,14 +101,15 @@ def run_evaluate(cfg: Config) -> dict[str, float]:
     else:
         update_meta(root, evaluation=main, evaluations=merged)
     for one in summaries.values():
-        print(f"{run_cfg.env.name}-{run_cfg.method.name} seed={run_cfg.seed}: {format_summary(one)}")
+        log.info(f"{run_cfg.env.name}-{run_cfg.method.name} seed={run_cfg.seed}: {format_summary(one)}")
     if out_root is not None:
-        print(f"evaluation written to {out_root}")
+        log.info(f"evaluation written to {out_root}")
     return main
 
 
 def run_task(cfg: Config) -> None:
-    """Run ``cfg.task``; tasks print their results."""
+    """Run ``cfg.task``. Train and evaluate log their summaries (console and the run's
+    ``gaitlab.log``); the other tasks print one JSON result to stdout for scripts."""
     if cfg.task == "train":
         run_train(cfg)
     elif cfg.task == "evaluate":

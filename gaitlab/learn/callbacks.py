@@ -7,6 +7,7 @@ counter agree), so a resumed run reaches exactly the total an uninterrupted run 
 from __future__ import annotations
 
 import csv
+import logging
 import math
 import signal
 import time
@@ -19,6 +20,8 @@ from stable_baselines3.common.logger import KVWriter
 from stable_baselines3.common.vec_env import VecNormalize
 
 from gaitlab.runs import MONITOR_COLUMNS, RunPaths, update_meta
+
+log = logging.getLogger(__name__)
 
 
 class AppendingCSVWriter(KVWriter):
@@ -103,6 +106,52 @@ class EpisodeLog(BaseCallback):
     def _on_training_end(self) -> None:
         if self._handle is not None:
             self._handle.close()
+
+
+def progress_line(done: int, total: int, steps_per_s: float, ep_rew_mean: Optional[float],
+                  ep_len_mean: Optional[float]) -> str:
+    """One line on a training run's progress: timesteps, SB3's mean training reward and
+    episode length (last 100 episodes), speed and the time left at that speed."""
+    parts = [f"timesteps {done:,} / {total:,} ({100.0 * done / max(total, 1):.0f} %)"]
+    if ep_rew_mean is not None:
+        parts.append(f"ep_rew_mean {ep_rew_mean:,.0f}")
+    if ep_len_mean is not None:
+        parts.append(f"ep_len_mean {ep_len_mean:,.0f}")
+    parts.append(f"{steps_per_s:,.0f} steps/s")
+    if steps_per_s > 0 and done < total:
+        parts.append(f"{(total - done) / steps_per_s / 60.0:.0f} min left")
+    return " | ".join(parts)
+
+
+class ProgressLog(BaseCallback):
+    """Logs :func:`progress_line` about ``lines`` times per run, at rollout ends, to the
+    ``gaitlab`` logger: Hydra sends it to the console and to the run's ``gaitlab.log``, so a
+    run trained without a progress bar can be followed with ``tail -f``."""
+
+    def __init__(self, total_timesteps: int, lines: int = 20) -> None:
+        super().__init__()
+        self.total = int(total_timesteps)
+        self.every = max(self.total // max(lines, 1), 1)
+        self._next = 0
+        self._start_steps = 0
+        self._start_time = 0.0
+
+    def _on_training_start(self) -> None:
+        self._start_steps, self._start_time = self.num_timesteps, time.monotonic()
+        self._next = (self.num_timesteps // self.every + 1) * self.every
+
+    def _on_step(self) -> bool:
+        return True
+
+    def _on_rollout_end(self) -> None:
+        if self.num_timesteps < self._next:
+            return
+        self._next = (self.num_timesteps // self.every + 1) * self.every
+        speed = (self.num_timesteps - self._start_steps) / max(time.monotonic() - self._start_time, 1e-9)
+        episodes = list(self.model.ep_info_buffer or ())
+        reward = sum(e["r"] for e in episodes) / len(episodes) if episodes else None
+        length = sum(e["l"] for e in episodes) / len(episodes) if episodes else None
+        log.info(progress_line(self.num_timesteps, self.total, speed, reward, length))
 
 
 class RolloutCheckpoint(BaseCallback):

@@ -11,6 +11,7 @@ the longest); each of ``eval.extra_policies`` writes the same files to ``eval_<p
 from __future__ import annotations
 
 import dataclasses
+import logging
 import math
 import multiprocessing
 import pickle
@@ -32,6 +33,7 @@ from gaitlab.learn.algorithms import Model, algorithm_class
 from gaitlab.runs import TRIAL_COLUMNS, RunPaths, read_meta, summarize_trials
 from gaitlab.sim.robot import MOTOR_NAMES
 
+log = logging.getLogger(__name__)
 GRAVITY_MPS2 = 9.81
 TRACE_COLUMNS = (
     ["t_s", "x_m", "terrain"]
@@ -286,7 +288,7 @@ def evaluation_policies(cfg: Config) -> list[str]:
         raise ConfigError(f"eval.deterministic: {cfg.algo.name} has no stochastic policy; use eval.deterministic=true")
     dropped = [p for p in wanted if p not in allowed]
     if dropped:
-        print(f"gaitlab: {cfg.algo.name}: no {', '.join(dropped)} evaluation (only {', '.join(allowed)})")
+        log.warning(f"{cfg.algo.name}: no {', '.join(dropped)} evaluation (only {', '.join(allowed)})")
     return [p for p in wanted if p in allowed]
 
 

@@ -9,6 +9,7 @@ unless ``overwrite=true``.
 from __future__ import annotations
 
 import csv
+import logging
 import shutil
 import time
 from pathlib import Path
@@ -25,11 +26,14 @@ from gaitlab.config import EVAL_POLICIES, EXECUTION_ONLY_KEYS, Config, ConfigErr
 from gaitlab.envs.locomotion import LocomotionEnv
 from gaitlab.learn.algorithms import Model, algorithm_class, build_model, discount
 from gaitlab.learn.callbacks import (
-    AppendingCSVWriter, BestModel, EpisodeLog, RolloutCheckpoint, StopOnSignal, UpdateThreads, replay_buffer_path,
+    AppendingCSVWriter, BestModel, EpisodeLog, ProgressLog, RolloutCheckpoint, StopOnSignal, UpdateThreads,
+    replay_buffer_path,
 )
 from gaitlab.learn.clips import TrainingClips
 from gaitlab.learn.vec_env import make_vec_env
 from gaitlab.runs import RunPaths, is_done, latest_checkpoint, now_iso, provenance, read_meta, update_meta
+
+log = logging.getLogger(__name__)
 
 # Keys that may differ between the first launch of a run and its resumption.
 # A budget may grow on resume (extending an unfinished run); everything that shapes learning must match.
@@ -146,7 +150,7 @@ def prepare_run_dir(cfg: Config, root: Path) -> Optional[tuple[int, Path, Path]]
                 paths.eval_dir(policy).rename(root / f"eval_at_{steps}{suffix}")
         paths.done.unlink()
         update_meta(root, status="extending")
-        print(f"gaitlab: extending finished run {root} from {steps} to {total_timesteps(cfg)} timesteps")
+        log.info(f"extending finished run {root} from {steps:,} to {total_timesteps(cfg):,} timesteps")
         truncate_logs(paths, steps)
         return extension
     if is_done(root):
@@ -207,7 +211,7 @@ def _load_checkpoint(cfg: Config, checkpoint: tuple[int, Path, Path]) -> tuple[M
             if buffer.exists():
                 model.load_replay_buffer(str(buffer))
             else:  # a documented warm restart: the policy and critics resume, the buffer refills
-                print(f"gaitlab: no replay buffer beside {model_path.name}; resuming with an empty one", flush=True)
+                log.warning(f"no replay buffer beside {model_path.name}; resuming with an empty one")
     except Exception as error:  # a truncated zip or pickle
         venv.close()
         raise ConfigError(
@@ -231,7 +235,7 @@ def train(cfg: Config, root: Path) -> Path:
     meta = read_meta(root)
     elapsed_before = float(meta.get("train_seconds", 0.0)) if checkpoint else 0.0
     if meta.get("status") == "trained" and paths.model.exists() and paths.vecnormalize.exists():
-        print(f"gaitlab: {root} is already trained ({meta.get('timesteps_done')} timesteps); evaluating it")
+        log.info(f"{root} is already trained ({meta.get('timesteps_done')} timesteps); evaluating it")
         return root
     update_meta(
         root,
@@ -242,16 +246,18 @@ def train(cfg: Config, root: Path) -> Path:
         total_timesteps=budget,
     )
     if checkpoint:
+        log.info(f"resuming {root} from its checkpoint at {checkpoint[0]:,} of {budget:,} timesteps")
         model, venv = _load_checkpoint(cfg, checkpoint)
         venv.seed(cfg.seed + checkpoint[0])  # fresh env RNGs for the resumed segment, still seeded
     else:
+        log.info(f"training {root}: {cfg.algo.name}, {budget:,} timesteps, {cfg.train.n_envs} env(s)")
         venv = build_venv(cfg)
         model = build_model(cfg, venv)
     model.set_logger(
         Logger(str(paths.progress.parent), [AppendingCSVWriter(paths.progress), TensorBoardOutputFormat(str(paths.tensorboard))])
     )
     saver = RolloutCheckpoint(paths, cfg.train.checkpoint_every, save_replay_buffer=cfg.algo.off_policy)
-    callbacks = [saver, EpisodeLog(paths.monitor, elapsed_before),
+    callbacks = [saver, EpisodeLog(paths.monitor, elapsed_before), ProgressLog(budget),
                  UpdateThreads(cfg.train.update_threads, cfg.train.torch_threads)]
     if cfg.train.save_best:
         best_so_far = (meta.get("best_model") or {}).get("ep_rew_mean") if (checkpoint and paths.best_model.exists()) else None
@@ -306,7 +312,7 @@ def _record_stop(paths, saver, model, start_steps, start_time, elapsed_before, s
         try:
             saver.save()
         except Exception as error:  # never mask the reason the run stopped
-            print(f"gaitlab: could not save a checkpoint ({type(error).__name__}: {error})", flush=True)
+            log.error(f"could not save a checkpoint ({type(error).__name__}: {error})")
     _record_segment(paths, start_steps, int(saver.boundary))
     update_meta(
         paths.root,
@@ -315,6 +321,6 @@ def _record_stop(paths, saver, model, start_steps, start_time, elapsed_before, s
         train_seconds=round(elapsed_before + segment, 1),
         stopped=now_iso(),
     )
-    print(f"gaitlab: run {status} at {saver.boundary} timesteps; rerun the same command to resume", flush=True)
+    log.warning(f"run {status} at {saver.boundary:,} timesteps; rerun the same command to resume")
 
 

@@ -81,6 +81,10 @@ def test_train_then_evaluate_writes_the_whole_run_directory(tmp_path, env, metho
     result = gaitlab(f"env={env}", f"method={method}", *TINY, f"run_dir={root}")
     assert "success rate" in result.stdout and "mean final pose [m]" in result.stdout
     assert_run_contract(root, 512)
+    # Hydra's job log keeps what the console showed: the start, progress and the summary
+    logged = (root / "gaitlab.log").read_text()
+    assert "512 timesteps" in logged and "timesteps 512 / 512 (100 %)" in logged
+    assert "success rate" in logged and f"run directory: {root}" in logged
     saved = (root / "config.yaml").read_text()
     assert f"name: {method}" in saved and "${" not in saved  # resolved
 
