@@ -27,8 +27,10 @@ Sample efficiency (the thesis argues it but never tabulates it), per seed:
   20 s slope, against 40 s), so this is a training-time proxy of the evaluation success rate;
 - simulated hours = timesteps x ``control.action_repeat`` / ``sim.frequency_hz`` (500 Hz) / 3600.
 
-``algorithms.py`` compares algorithms (when a table and method has runs of two or more) and
-``falls.py`` says where failed slope trials end (``--fall-margin``); their notes say how.
+``algorithms.py`` compares algorithms (when a table and method has runs of two or more),
+``gaits.py`` tabulates the gait of every evaluated CPG policy (speed, drift, CPG parameters and
+which sit on a bound) and ``falls.py`` says where failed slope trials end (``--fall-margin``);
+their notes say how.
 """
 
 from __future__ import annotations
@@ -44,7 +46,7 @@ import pandas as pd
 if __package__ in (None, ""):  # run as a script: make `analysis` importable
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from analysis import ablation, algorithms, collect, falls, robustness  # noqa: E402
+from analysis import ablation, algorithms, collect, falls, gaits, robustness  # noqa: E402
 from analysis.collect import Group, TableSpec  # noqa: E402
 from analysis.formatting import (  # noqa: E402
     fmt, fmt_ci, fmt_int, fmt_range, fmt_success, markdown_table, provenance, seeds_text, several_algorithms,
@@ -416,6 +418,12 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
     if rows:
         markdown = algorithms.algorithms_markdown(rows)
         write(out, "algorithms", markdown, rows)
+        sections.append(markdown)
+
+    rows = gaits.gait_rows([g for key, groups in grouped.items() if key != "table_3_2" for g in groups])
+    if rows:
+        markdown = gaits.gaits_markdown(rows)
+        write(out, "gaits", markdown, rows)
         sections.append(markdown)
 
     rows = falls.falls_rows([g for groups in grouped.values() for g in groups], fall_margin_m)

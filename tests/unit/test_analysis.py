@@ -40,7 +40,7 @@ def test_tables_reproduce_the_committed_golden_tables_exactly(tmp_path, capsys):
 
 def test_golden_tables_cover_every_table_and_both_evaluation_policies():
     for key in ("table_3_2", "table_4_3", "table_4_5", "table_4_7", "sample_efficiency", "ablation_cpg",
-                "falls_by_terrain"):
+                "falls_by_terrain", "gaits"):
         assert (EXPECTED / f"{key}.csv").exists(), key
     plain = pd.read_csv(EXPECTED / "table_4_3.csv")
     cpg = plain[plain["method"] == "cpg"]

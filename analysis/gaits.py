@@ -1,0 +1,104 @@
+"""The gait each evaluated CPG policy walks: what RESULTS.md's discussion reads ("speed, drift,
+which CPG parameters sit on bounds").
+
+From the recorded trial of an evaluation (``eval*/trace.csv``: the fastest trial that reached
+the goal, else the longest), after the random start gait has been replaced (``t >= SETTLE_S``):
+the mean of each filtered CPG parameter (Eq 3.2's output, what the legs follow), the parameters
+that sit on a Table 3.5 bound (within ``BOUND_FRACTION`` of their range for at least
+``ON_BOUND_SHARE`` of the steps), the forward speed and the stride length (speed / f). From all
+trials of the evaluation (``trials.csv``): success, the mean lateral drift |y| at the end, and
+how soon the failed trials end (median duration).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Optional, Sequence
+
+import numpy as np
+import pandas as pd
+
+from analysis.collect import Group, Run
+from analysis.formatting import fmt, markdown_table
+from gaitlab import cpg
+from gaitlab.runs import RunPaths
+
+SETTLE_S = 2.0  # the start gait is random (cpg.init_ranges); by 2 s the policy's gait has taken over
+BOUND_FRACTION = 0.02
+ON_BOUND_SHARE = 0.5
+CPG_METHODS = ("cpg", "cpg_mod")
+
+
+def settled(trace: pd.DataFrame) -> pd.DataFrame:
+    """The trace after ``SETTLE_S``, or its second half when the trial ended sooner."""
+    later = trace[trace["t_s"] >= SETTLE_S]
+    return later if len(later) >= 2 else trace.iloc[len(trace) // 2:]
+
+
+def parameters_on_bounds(steps: pd.DataFrame, low: np.ndarray, high: np.ndarray) -> list[str]:
+    """``name=low`` / ``name=high`` for each CPG parameter that sits on a bound in ``steps``."""
+    found = []
+    for name, lo, hi in zip(cpg.PARAM_NAMES, low, high):
+        margin = BOUND_FRACTION * (hi - lo)
+        values = steps[name].to_numpy()
+        if np.mean(values <= lo + margin) >= ON_BOUND_SHARE:
+            found.append(f"{name}=low")
+        elif np.mean(values >= hi - margin) >= ON_BOUND_SHARE:
+            found.append(f"{name}=high")
+    return found
+
+
+def gait_row(run: Run, table: str, label: str) -> Optional[dict[str, Any]]:
+    """One evaluation's gait, or None for a method without a CPG or an evaluation without a trace."""
+    if run.get("method.name") not in CPG_METHODS or not (RunPaths(run.root).eval_dir(run.evaluation) / "trace.csv").exists():
+        return None
+    trace, trials = run.trace(), run.trials()
+    steps = settled(trace)
+    low, high = cpg.param_bounds(tuple(run.get("cpg.freq_range", (1.5, 4.0))))
+    span_s = float(steps["t_s"].iloc[-1] - steps["t_s"].iloc[0])
+    speed = float(steps["x_m"].iloc[-1] - steps["x_m"].iloc[0]) / span_s if span_s > 0 else math.nan
+    failed = trials[~trials["reached_goal"].astype(bool)]
+    row: dict[str, Any] = {
+        "table": table, "label": label, "method": run.get("method.name"), "seed": run.seed,
+        "policy": run.policy, "model": run.model, "trials": len(trials),
+        "success_rate": float(trials["reached_goal"].astype(bool).mean()),
+        "mean_abs_final_y_m": float(trials["final_y_m"].abs().mean()),
+        "failed_median_duration_s": float(failed["duration_s"].median()) if len(failed) else math.nan,
+        "traced_reached_goal": bool(trace["x_m"].iloc[-1] >= float(run.get("env.goal_m", 10.0)) - 1e-6),
+        "traced_settled_s": round(span_s, 3),
+        "speed_mps": speed,
+    }
+    for name in cpg.PARAM_NAMES:
+        row[name] = float(steps[name].mean())
+    row["stride_m"] = speed / row["f"] if row["f"] > 0 else math.nan
+    row["on_bounds"] = " ".join(parameters_on_bounds(steps, low, high))
+    row["run"] = run.name
+    return row
+
+
+def gait_rows(groups: Sequence[Group]) -> list[dict[str, Any]]:
+    """One row per evaluation of every CPG run in ``groups`` (tables and ablations alike)."""
+    rows = []
+    for group in groups:
+        for run in group.runs:
+            row = gait_row(run, group.table, group.label)
+            if row is not None:
+                rows.append(row)
+    return rows
+
+
+def gaits_markdown(rows: Sequence[dict[str, Any]]) -> str:
+    """Markdown of the gaits table."""
+    headers = ["Table", "Method", "Seed", "Policy", "Success", "Mean |y| [m]", "Failed trials end [s]",
+               "Speed [m/s]", "f [Hz]", "A_h", "A_st", "A_sw", "d", "o_h", "o_k", "Stride [m]", "On a bound"]
+    body = [[r["table"], r["label"], str(r["seed"]), f"{r['policy']}, {r['model']}", f"{100 * r['success_rate']:.0f} %",
+             fmt(r["mean_abs_final_y_m"]), fmt(r["failed_median_duration_s"], 1), fmt(r["speed_mps"]),
+             *(fmt(r[name]) for name in cpg.PARAM_NAMES), fmt(r["stride_m"]), r["on_bounds"] or "—"] for r in rows]
+    note = (
+        f"The gait of each evaluation's recorded trial (its fastest success, else its longest trial) after "
+        f"t = {SETTLE_S:g} s: means of the filtered CPG parameters (rad; d a fraction), speed and stride "
+        f"(speed / f). \"On a bound\": within {100 * BOUND_FRACTION:g} % of the parameter's Table 3.5 range from "
+        f"a bound for at least {100 * ON_BOUND_SHARE:g} % of those steps. Success, drift and the median "
+        "duration of the failed trials are over all trials of the evaluation."
+    )
+    return "### Gaits of the evaluated CPG policies\n\n" + markdown_table(headers, body) + "\n\n" + note
