@@ -250,6 +250,8 @@ class LocomotionEnv(gym.Env):
                                          drawn.get("position_gain"))
             self._delay.reset(int(drawn.get("latency_steps", 0)), self._motor_targets)
             self.episode_physics.update(drawn)
+            if self._randomize.ramp_pitch_deg is not None and self.cfg.env.name == "slope":
+                self.episode_physics.update(terrain.ramp_pitch_summary(self.segments))  # drawn with the path
         if self._push is not None:
             self.episode_physics.update(self._push.reset(self.np_random))
         if self._noise is not None:

@@ -96,6 +96,15 @@ class Segment:
         return self.start_z_m + (x_m - self.start_x_m) * math.tan(math.radians(self.pitch_deg))
 
 
+def ramp_pitch_summary(segments: Sequence[Segment]) -> dict[str, float]:
+    """The pitches of a path's ramps [deg]: ``ramp_pitch_deg_min``, ``_mean``, ``_max`` (empty without ramps)."""
+    pitches = [abs(seg.pitch_deg) for seg in segments if seg.kind == RAMP]
+    if not pitches:
+        return {}
+    return {"ramp_pitch_deg_min": min(pitches), "ramp_pitch_deg_mean": sum(pitches) / len(pitches),
+            "ramp_pitch_deg_max": max(pitches)}
+
+
 def slope_path(rng: np.random.Generator, cfg: Any) -> tuple[Segment, ...]:
     """Draw a slope path: start pad, then ramp, platform, ramp, ... until ``path_length_m``.
 

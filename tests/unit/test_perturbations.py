@@ -102,9 +102,13 @@ def test_randomised_gain_latency_and_ramp_pitch_are_drawn_in_range_applied_and_r
     slope = LocomotionEnv(load_config(["env=slope", "env.vision=false", "method=cpg",
                                        "env.randomize.ramp_pitch_deg=[12,14]"]))
     try:
-        slope.reset(seed=0)
+        drawn = slope.reset(seed=0)[1]["episode_physics"]
         pitches = [abs(seg.pitch_deg) for seg in slope.segments if seg.kind == "ramp"]
         assert pitches and all(12.0 - 1e-6 <= pitch <= 14.0 + 1e-6 for pitch in pitches)  # not the thesis's 5-10°
+        # the episode's ramps are recorded with the other drawn values (trials.csv's drawn_* columns)
+        assert drawn["ramp_pitch_deg_min"] == pytest.approx(min(pitches))
+        assert drawn["ramp_pitch_deg_max"] == pytest.approx(max(pitches))
+        assert drawn["ramp_pitch_deg_mean"] == pytest.approx(sum(pitches) / len(pitches))
     finally:
         slope.close()
 
