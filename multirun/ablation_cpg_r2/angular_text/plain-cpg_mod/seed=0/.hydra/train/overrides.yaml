@@ -1,0 +1,6 @@
+- ablation=angular_text
+- method=cpg_mod
+- seed=0
+- experiment=ablation_cpg
+- train.update_threads=1
+- train.progress_bar=False
