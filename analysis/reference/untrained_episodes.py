@@ -71,11 +71,12 @@ def run_episodes(reset: Callable[[], None], step: Step, low: np.ndarray, high: n
     rows = []
     for episode in range(episodes):
         reset()
-        length, total, done = 0, 0.0, False
+        length, total, done, reward = 0, 0.0, False, 0.0
         while not done:
             reward, done = step(np.clip(rng.standard_normal(low.shape), low, high).astype(np.float32))
             length, total = length + 1, total + reward
-        rows.append({"episode": episode, "length": length, "return": total})
+        # the last step pays only the termination penalty (Eq 3.3); the rest is progress + angular
+        rows.append({"episode": episode, "length": length, "return": total, "final_step_reward": reward})
     return pd.DataFrame(rows)
 
 
