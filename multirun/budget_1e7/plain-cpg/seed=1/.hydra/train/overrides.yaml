@@ -1,0 +1,7 @@
+- experiment=table_4_3
+- train.total_timesteps=10000000
+- train.update_threads=1
+- method=cpg
+- seed=1
+- run_dir='multirun/budget_1e7/plain-cpg/seed=1'
+- train.progress_bar=false
