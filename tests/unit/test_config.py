@@ -97,11 +97,18 @@ def test_defaults_follow_the_thesis_code():
 @pytest.mark.parametrize("variant", ["default", "mapping_affine", "n_envs_32", "n_envs_1", "n_envs_8", "init_table", "phase_lead",
                                      "residual_centred", "angular_code", "angular_text", "corridor_code", "obs_clip",
                                      "start_stand", "time_limit_terminal", "gaitlab_v1", "fall_penalty_x5",
-                                     "abduction_free", "code_start", "rates_world"])
+                                     "abduction_free", "code_start", "rates_world", "code_env_mod"])
 def test_every_ablation_row_composes_and_names_itself(variant):
     cfg = load_config(["experiment=ablation_cpg", f"ablation={variant}", "method=cpg_mod"])
     assert cfg.variant == variant and cfg.experiment_name == "ablation_cpg_r2"
     assert cfg.env.name == "plain" and cfg.train.total_timesteps == 1_000_000
+
+
+def test_the_code_env_mod_row_is_the_thesis_codes_plain_cpg_mod_env():
+    cfg = load_config(["experiment=ablation_cpg", "ablation=code_env_mod", "method=cpg_mod"])
+    assert cfg.env.corridor_half_width_m == 0.5 and cfg.env.start_pose == "stand"  # laikago_mod_plain.is_done / reset
+    assert cfg.sim.hold_abduction is False and cfg.env.angular_rate_frame == "world"
+    assert cfg.env.time_limit_terminal is True and cfg.train.n_envs == 1
 
 
 @pytest.mark.parametrize("variant, n_envs", [("default", 1), ("angular_text", 1), ("n_envs_8", 8), ("n_envs_32", 32)])
