@@ -1,0 +1,6 @@
+- task=evaluate
+- run_dir='multirun/budget_1e7/plain-cpg/seed=1'
+- eval.deterministic=false
+- eval.extra_policies=[expected]
+- eval.n_workers=1
+- eval.out_dir='multirun/budget_1e7/plain-cpg/seed=1/interim/best_at_4325376'
