@@ -118,13 +118,13 @@ hydra:
     - experiment=ablation_cpg
     - train.update_threads=1
     - method=cpg_mod
-    - ablation=angular_text
-    - seed=0
     - train.progress_bar=false
+    - ablation=code_env_mod
+    - seed=0
   job:
     name: gaitlab
     chdir: false
-    override_dirname: ablation=angular_text,experiment=ablation_cpg,method=cpg_mod,seed=0,train.progress_bar=false,train.update_threads=1
+    override_dirname: ablation=code_env_mod,experiment=ablation_cpg,method=cpg_mod,seed=0,train.progress_bar=false,train.update_threads=1
     id: ???
     num: ???
     config_name: config
@@ -154,7 +154,7 @@ hydra:
       perturb: null
       policy: null
       experiment: ablation_cpg
-      ablation: angular_text
+      ablation: code_env_mod
       collect: default
       vae: default
       algo: ppo
@@ -180,13 +180,13 @@ env:
   eval_time_limit_s: 40.0
   max_tilt_rad: 0.5
   max_backward_m: 0.5
-  corridor_half_width_m: null
+  corridor_half_width_m: 0.5
   max_base_speed_mps: 20.0
   random_cpg_init: true
   clip_observations: false
-  time_limit_terminal: false
-  start_pose: pattern
-  angular_rate_frame: body
+  time_limit_terminal: true
+  start_pose: stand
+  angular_rate_frame: world
   vision: false
   latent_dim: 16
   latent_every_steps: 50
@@ -207,8 +207,8 @@ env:
     progress_weight: 10.0
     angular_weights:
     - 1.0
-    - 1.0
     - 0.0
+    - 1.0
     falling_pitch_rate_radps: 2.0
     penalty: time
     penalty_scale: 1000.0
@@ -298,7 +298,7 @@ sim:
   motor_max_force_nm: 30.0
   gravity_mps2: 9.81
   lores_meshes: false
-  hold_abduction: true
+  hold_abduction: false
 control:
   action_repeat: 1
 ppo:
@@ -429,7 +429,7 @@ video:
   overlay: true
   progress_bar: true
 experiment_name: ablation_cpg_r2
-variant: angular_text
+variant: code_env_mod
 run_dir: outputs/${env.name}-${method.name}${algo.dir_suffix}/seed=${seed}
 overwrite: false
 collect:
