@@ -43,6 +43,17 @@ FROM_CODE_WORLD = p.invertTransform([0, 0, 0], TO_CODE_WORLD)[1]
 CODE_BASE_AT_REST = p.getQuaternionFromEuler([math.pi / 2, 0.0, math.pi])
 CODE_JOINTS = (1, 2, 5, 6, 9, 10, 13, 14)  # FR, FL, RR, RL x (hip, knee): the same URDF indices
 FR_LEG = 2  # index of FR in gaitlab's CPG leg order (FL, BR, FR, BL)
+# cpg_mod: the code's 8 residuals follow its joints (FR, FL, RR, RL x (hip, knee)); gaitlab's follow
+# MOTOR_NAMES (hips FL, BR, FR, BL, then knees). Entry i of the code's goes to gaitlab's entry:
+CODE_TO_GAITLAB_RESIDUAL = (2, 6, 0, 4, 1, 5, 3, 7)
+
+
+def gaitlab_action(code_action: np.ndarray) -> np.ndarray:
+    """The code's action in gaitlab's layout: CPG parameters as they are, residuals reordered."""
+    action = np.array(code_action, dtype=np.float32)
+    if len(action) > 7:
+        action[7 + np.array(CODE_TO_GAITLAB_RESIDUAL)] = code_action[7:15]
+    return action
 
 
 def _compose(*quaternions: tuple) -> tuple:
@@ -84,18 +95,39 @@ def load_policy(model_path: Path, vecnormalize_path: Path):
     return model, normalise
 
 
-def trial(model, normalise, seed: int, deterministic: bool, overrides: list[str]) -> tuple[float, float, bool]:
+def trial(model, normalise, seed: int, deterministic: bool, overrides: list[str],
+          method: str = "cpg") -> tuple[float, float, bool]:
     """(final x [m], time [s], reached the goal) of one 40 s evaluation-mode trial."""
-    env = LocomotionEnv(load_config(["env=plain", "method=cpg", *overrides]), evaluation=True)
+    env = LocomotionEnv(load_config(["env=plain", f"method={method}", *overrides]), evaluation=True)
     try:
         env.reset(seed=seed)
         while True:
             action, _ = model.predict(normalise(code_observation(env)), deterministic=deterministic)
-            _, _, terminated, truncated, info = env.step(action.astype(np.float32))
+            _, _, terminated, truncated, info = env.step(gaitlab_action(action))
             if terminated or truncated:
                 return info["x_m"], info["t_s"], info["reached_goal"]
     finally:
         env.close()
+
+
+def code_trial(env_class, model, normalise, seed: int, deterministic: bool,
+               limit_steps: int = 20_000) -> tuple[float, float, bool]:
+    """The same trial in the thesis code's own env (``rerun_thesis_code.make_env_class``), its
+    10 s training limit raised to gaitlab's 40 s evaluation limit."""
+    env = env_class()
+    try:
+        obs, _ = env.reset(seed=seed)
+        env.code.quadruped.max_episode_length = limit_steps
+        steps = 0
+        while True:
+            action, _ = model.predict(normalise(obs), deterministic=deterministic)
+            obs, _, terminated, truncated, _ = env.step(action)
+            steps += 1
+            if terminated or truncated:
+                y = float(env.code.quadruped.pos[1])  # the code's forward axis
+                return y, steps / 500.0, y > env.code.quadruped.goal
+    finally:
+        env.code.close()
 
 
 def main() -> int:
@@ -103,11 +135,23 @@ def main() -> int:
     parser.add_argument("--model", type=Path, required=True)
     parser.add_argument("--vecnormalize", type=Path, required=True)
     parser.add_argument("--trials", type=int, default=20)
+    parser.add_argument("--method", choices=("cpg", "cpg_mod"), default="cpg",
+                        help="cpg_mod: a policy of the code's modulating env (15 actions)")
+    parser.add_argument("--code-dir", type=Path,
+                        help="run the trials in the thesis code's own env (a checkout of d6d5d8d) instead of gaitlab's")
     parser.add_argument("overrides", nargs="*", help="gaitlab config overrides, e.g. env.start_pose=stand")
     args = parser.parse_args()
     model, normalise = load_policy(args.model, args.vecnormalize)
+    if args.code_dir is not None:
+        from analysis.reference.rerun_thesis_code import make_env_class
+
+        env_class = make_env_class(args.code_dir, args.method)
     for deterministic in (True, False):
-        results = [trial(model, normalise, 1_000_000 + i, deterministic, args.overrides) for i in range(args.trials)]
+        if args.code_dir is not None:
+            results = [code_trial(env_class, model, normalise, 1_000_000 + i, deterministic) for i in range(args.trials)]
+        else:
+            results = [trial(model, normalise, 1_000_000 + i, deterministic, args.overrides, args.method)
+                       for i in range(args.trials)]
         x = np.array([r[0] for r in results])
         goal_times = [r[1] for r in results if r[2]]
         print(f"{'deterministic' if deterministic else 'stochastic'}: success {sum(r[2] for r in results)}/{len(results)}, "
