@@ -118,13 +118,15 @@ hydra:
     - experiment=ablation_cpg
     - train.update_threads=1
     - method=cpg_mod
+    - ablation=n_envs_8
+    - train.vec_env=dummy
+    - train.n_workers=1
     - train.progress_bar=false
-    - ablation=code_env_mod
-    - seed=0
+    - seed=1
   job:
     name: gaitlab
     chdir: false
-    override_dirname: ablation=code_env_mod,experiment=ablation_cpg,method=cpg_mod,seed=0,train.progress_bar=false,train.update_threads=1
+    override_dirname: ablation=n_envs_8,experiment=ablation_cpg,method=cpg_mod,seed=1,train.n_workers=1,train.progress_bar=false,train.update_threads=1,train.vec_env=dummy
     id: ???
     num: ???
     config_name: config
@@ -154,7 +156,7 @@ hydra:
       perturb: null
       policy: null
       experiment: ablation_cpg
-      ablation: code_env_mod
+      ablation: n_envs_8
       collect: default
       vae: default
       algo: ppo
@@ -172,7 +174,7 @@ hydra:
       hydra/output: default
   verbose: false
 task: train
-seed: 0
+seed: 1
 env:
   name: plain
   goal_m: 10.0
@@ -180,13 +182,13 @@ env:
   eval_time_limit_s: 40.0
   max_tilt_rad: 0.5
   max_backward_m: 0.5
-  corridor_half_width_m: 0.5
+  corridor_half_width_m: null
   max_base_speed_mps: 20.0
   random_cpg_init: true
   clip_observations: false
-  time_limit_terminal: true
-  start_pose: stand
-  angular_rate_frame: world
+  time_limit_terminal: false
+  start_pose: pattern
+  angular_rate_frame: body
   vision: false
   latent_dim: 16
   latent_every_steps: 50
@@ -298,7 +300,7 @@ sim:
   motor_max_force_nm: 30.0
   gravity_mps2: 9.81
   lores_meshes: false
-  hold_abduction: false
+  hold_abduction: true
 control:
   action_repeat: 1
 ppo:
@@ -346,7 +348,7 @@ algo:
   target_noise_clip: 0.5
 train:
   total_timesteps: 1000000
-  n_envs: 1
+  n_envs: 8
   vec_env: dummy
   n_workers: 1
   checkpoint_every: 200000
@@ -429,7 +431,7 @@ video:
   overlay: true
   progress_bar: true
 experiment_name: ablation_cpg_r2
-variant: code_env_mod
+variant: n_envs_8
 run_dir: outputs/${env.name}-${method.name}${algo.dir_suffix}/seed=${seed}
 overwrite: false
 collect:
