@@ -18,7 +18,7 @@ from typing import Any, Optional, Sequence
 import numpy as np
 import pandas as pd
 
-from analysis.collect import Group, Run
+from analysis.collect import Group, Run, method_label
 from analysis.formatting import fmt, markdown_table
 from gaitlab import cpg
 from gaitlab.runs import RunPaths
@@ -60,6 +60,8 @@ def gait_row(run: Run, table: str, label: str) -> Optional[dict[str, Any]]:
     failed = trials[~trials["reached_goal"].astype(bool)]
     row: dict[str, Any] = {
         "table": table, "label": label, "method": run.get("method.name"), "seed": run.seed,
+        "method_label": method_label(str(run.get("method.name")), run.algo),
+        "run_dir": str(run.root.relative_to(run.base)) if run.root.is_relative_to(run.base) else str(run.root),
         "policy": run.policy, "model": run.model, "trials": len(trials),
         "success_rate": float(trials["reached_goal"].astype(bool).mean()),
         "mean_abs_final_y_m": float(trials["final_y_m"].abs().mean()),
@@ -89,12 +91,13 @@ def gait_rows(groups: Sequence[Group]) -> list[dict[str, Any]]:
 
 def gaits_markdown(rows: Sequence[dict[str, Any]]) -> str:
     """Markdown of the gaits table."""
-    headers = ["Table", "Method", "Seed", "Policy", "Success", "Mean |y| [m]", "Failed trials end [s]",
+    headers = ["Run", "Method", "Policy", "Success", "Mean |y| [m]", "Failed trials end [s]",
                "Speed [m/s]", "f [Hz]", "A_h", "A_st", "A_sw", "d", "o_h", "o_k", "Stride [m]", "On a bound"]
-    body = [[r["table"], r["label"], str(r["seed"]), f"{r['policy']}, {r['model']}", f"{100 * r['success_rate']:.0f} %",
+    body = [[r["run_dir"], r["method_label"], f"{r['policy']}, {r['model']}", f"{100 * r['success_rate']:.0f} %",
              fmt(r["mean_abs_final_y_m"]), fmt(r["failed_median_duration_s"], 1), fmt(r["speed_mps"]),
              *(fmt(r[name]) for name in cpg.PARAM_NAMES), fmt(r["stride_m"]), r["on_bounds"] or "—"] for r in rows]
     note = (
+        f"Run: the run directory under the root searched (its config.yaml says how it differs). "
         f"The gait of each evaluation's recorded trial (its fastest success, else its longest trial) after "
         f"t = {SETTLE_S:g} s: means of the filtered CPG parameters (rad; d a fraction), speed and stride "
         f"(speed / f). \"On a bound\": within {100 * BOUND_FRACTION:g} % of the parameter's Table 3.5 range from "
