@@ -94,7 +94,7 @@ def ablation_row(group: AblationGroup, reference: Optional[AblationGroup], rewar
     return {
         "experiment": group.experiment, "variant": group.variant, "method": group.method,
         "policy": group.policy, "model": group.model,
-        "differs_in": differing_keys(group, reference),
+        "differs_in": differing_keys(group, reference), "has_reference": reference is not None,
         "seeds": ", ".join(str(run.seed) for run in group.runs), "n_seeds": len(group.runs),
         "timesteps": ";".join(str(s) for s in steps),
         "final_ep_rew_mean": collect.finite_mean(final_r), "best_ep_rew_mean": collect.finite_mean(best_r),
@@ -130,7 +130,9 @@ def ablation_markdown(experiment: str, rows: list[dict[str, Any]]) -> str:
             pose += f" [{r['mean_final_x_m_ci_low']:.2f}, {r['mean_final_x_m_ci_high']:.2f}]"
         success = (f"{100 * r['success_rate']:.0f}% ({r['successes']}/{r['trials']}) "
                    f"[{100 * r['success_rate_ci_low']:.0f}%, {100 * r['success_rate_ci_high']:.0f}%]")
-        body.append([r["variant"], collect.METHOD_LABELS.get(r["method"], r["method"]), r["differs_in"] or "—",
+        differs = r["differs_in"] or ("—" if r["has_reference"] or r["variant"] == REFERENCE_VARIANT
+                                      else "no default run to compare (see conf/ablation/)")
+        body.append([r["variant"], collect.METHOD_LABELS.get(r["method"], r["method"]), differs,
                      f"{r['policy']}, {r['model']} model", r["seeds"], r["timesteps"],
                      f"{_fmt(r['final_ep_rew_mean'])} / {_fmt(r['best_ep_rew_mean'])}", _fmt(r["final_ep_len_mean"]),
                      reached, pose, _fmt(r["mean_abs_final_y_m"], 2), success])
