@@ -103,6 +103,10 @@ def compare(directory: Path, reference: str = "code") -> pd.DataFrame:
                      "median length": round(length.median()), "share > 1,500 steps": round((length > 1500).mean(), 3),
                      "mean return": round(frame["return"].mean()),
                      f"p vs {reference} (length)": round(mannwhitneyu(length, frames[reference]["length"]).pvalue, 4)})
+        if "final_step_reward" in frame:  # the running terms (progress + angular) per step, and the penalty
+            running = (frame["return"] - frame["final_step_reward"]) / (length - 1).clip(lower=1)
+            rows[-1].update({"running reward per step": round(float(running.mean()), 3),
+                             "mean penalty": round(float(frame["final_step_reward"].mean()))})
     return pd.DataFrame(rows)
 
 
