@@ -122,11 +122,11 @@ hydra:
     - train.vec_env=dummy
     - train.n_workers=1
     - train.progress_bar=false
-    - seed=1
+    - seed=2
   job:
     name: gaitlab
     chdir: false
-    override_dirname: ablation=n_envs_8,experiment=ablation_cpg,method=cpg_mod,seed=1,train.n_workers=1,train.progress_bar=false,train.update_threads=1,train.vec_env=dummy
+    override_dirname: ablation=n_envs_8,experiment=ablation_cpg,method=cpg_mod,seed=2,train.n_workers=1,train.progress_bar=false,train.update_threads=1,train.vec_env=dummy
     id: ???
     num: ???
     config_name: config
@@ -174,7 +174,7 @@ hydra:
       hydra/output: default
   verbose: false
 task: train
-seed: 1
+seed: 2
 env:
   name: plain
   goal_m: 10.0

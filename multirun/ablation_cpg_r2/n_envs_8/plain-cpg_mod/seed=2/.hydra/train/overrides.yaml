@@ -1,0 +1,8 @@
+- ablation=n_envs_8
+- method=cpg_mod
+- seed=2
+- experiment=ablation_cpg
+- train.update_threads=1
+- train.vec_env=dummy
+- train.n_workers=1
+- train.progress_bar=False
