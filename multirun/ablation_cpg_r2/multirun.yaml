@@ -118,15 +118,13 @@ hydra:
     - experiment=ablation_cpg
     - train.update_threads=1
     - method=cpg_mod
-    - ablation=n_envs_8
-    - train.vec_env=dummy
-    - train.n_workers=1
+    - ablation=code_env_mod
     - train.progress_bar=false
     - seed=2
   job:
     name: gaitlab
     chdir: false
-    override_dirname: ablation=n_envs_8,experiment=ablation_cpg,method=cpg_mod,seed=2,train.n_workers=1,train.progress_bar=false,train.update_threads=1,train.vec_env=dummy
+    override_dirname: ablation=code_env_mod,experiment=ablation_cpg,method=cpg_mod,seed=2,train.progress_bar=false,train.update_threads=1
     id: ???
     num: ???
     config_name: config
@@ -156,7 +154,7 @@ hydra:
       perturb: null
       policy: null
       experiment: ablation_cpg
-      ablation: n_envs_8
+      ablation: code_env_mod
       collect: default
       vae: default
       algo: ppo
@@ -182,13 +180,13 @@ env:
   eval_time_limit_s: 40.0
   max_tilt_rad: 0.5
   max_backward_m: 0.5
-  corridor_half_width_m: null
+  corridor_half_width_m: 0.5
   max_base_speed_mps: 20.0
   random_cpg_init: true
   clip_observations: false
-  time_limit_terminal: false
-  start_pose: pattern
-  angular_rate_frame: body
+  time_limit_terminal: true
+  start_pose: stand
+  angular_rate_frame: world
   vision: false
   latent_dim: 16
   latent_every_steps: 50
@@ -300,7 +298,7 @@ sim:
   motor_max_force_nm: 30.0
   gravity_mps2: 9.81
   lores_meshes: false
-  hold_abduction: true
+  hold_abduction: false
 control:
   action_repeat: 1
 ppo:
@@ -348,7 +346,7 @@ algo:
   target_noise_clip: 0.5
 train:
   total_timesteps: 1000000
-  n_envs: 8
+  n_envs: 1
   vec_env: dummy
   n_workers: 1
   checkpoint_every: 200000
@@ -431,7 +429,7 @@ video:
   overlay: true
   progress_bar: true
 experiment_name: ablation_cpg_r2
-variant: n_envs_8
+variant: code_env_mod
 run_dir: outputs/${env.name}-${method.name}${algo.dir_suffix}/seed=${seed}
 overwrite: false
 collect:
