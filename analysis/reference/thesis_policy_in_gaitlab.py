@@ -46,6 +46,10 @@ FR_LEG = 2  # index of FR in gaitlab's CPG leg order (FL, BR, FR, BL)
 # cpg_mod: the code's 8 residuals follow its joints (FR, FL, RR, RL x (hip, knee)); gaitlab's follow
 # MOTOR_NAMES (hips FL, BR, FR, BL, then knees). Entry i of the code's goes to gaitlab's entry:
 CODE_TO_GAITLAB_RESIDUAL = (2, 6, 0, 4, 1, 5, 3, 7)
+# The code's legs start at FR 0, FL pi, RR pi/2, RL 3pi/2; gaitlab's default offsets keep that order
+# but start FL at 0, i.e. half a cycle later, the mirror image of the code's first steps. A trained
+# policy has only seen the code's start, so the trials use the code's absolute phases (FL, BR, FR, BL).
+CODE_ABSOLUTE_PHASE_OFFSETS = f"cpg.phase_offsets_rad=[{math.pi},{math.pi / 2},0.0,{3 * math.pi / 2}]"
 
 
 def gaitlab_action(code_action: np.ndarray) -> np.ndarray:
@@ -98,7 +102,8 @@ def load_policy(model_path: Path, vecnormalize_path: Path):
 def trial(model, normalise, seed: int, deterministic: bool, overrides: list[str],
           method: str = "cpg") -> tuple[float, float, bool]:
     """(final x [m], time [s], reached the goal) of one 40 s evaluation-mode trial."""
-    env = LocomotionEnv(load_config(["env=plain", f"method={method}", *overrides]), evaluation=True)
+    env = LocomotionEnv(load_config(["env=plain", f"method={method}", CODE_ABSOLUTE_PHASE_OFFSETS, *overrides]),
+                        evaluation=True)
     try:
         env.reset(seed=seed)
         while True:
