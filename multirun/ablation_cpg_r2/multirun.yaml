@@ -118,13 +118,13 @@ hydra:
     - experiment=ablation_cpg
     - train.update_threads=1
     - method=cpg_mod
-    - ablation=code_env_mod
     - train.progress_bar=false
-    - seed=2
+    - ablation=code_start
+    - seed=1
   job:
     name: gaitlab
     chdir: false
-    override_dirname: ablation=code_env_mod,experiment=ablation_cpg,method=cpg_mod,seed=2,train.progress_bar=false,train.update_threads=1
+    override_dirname: ablation=code_start,experiment=ablation_cpg,method=cpg_mod,seed=1,train.progress_bar=false,train.update_threads=1
     id: ???
     num: ???
     config_name: config
@@ -154,7 +154,7 @@ hydra:
       perturb: null
       policy: null
       experiment: ablation_cpg
-      ablation: code_env_mod
+      ablation: code_start
       collect: default
       vae: default
       algo: ppo
@@ -172,7 +172,7 @@ hydra:
       hydra/output: default
   verbose: false
 task: train
-seed: 2
+seed: 1
 env:
   name: plain
   goal_m: 10.0
@@ -180,13 +180,13 @@ env:
   eval_time_limit_s: 40.0
   max_tilt_rad: 0.5
   max_backward_m: 0.5
-  corridor_half_width_m: 0.5
+  corridor_half_width_m: null
   max_base_speed_mps: 20.0
   random_cpg_init: true
   clip_observations: false
-  time_limit_terminal: true
+  time_limit_terminal: false
   start_pose: stand
-  angular_rate_frame: world
+  angular_rate_frame: body
   vision: false
   latent_dim: 16
   latent_every_steps: 50
@@ -429,7 +429,7 @@ video:
   overlay: true
   progress_bar: true
 experiment_name: ablation_cpg_r2
-variant: code_env_mod
+variant: code_start
 run_dir: outputs/${env.name}-${method.name}${algo.dir_suffix}/seed=${seed}
 overwrite: false
 collect:
