@@ -586,6 +586,10 @@ class EvalConfig:
     model: str = "best"
     seed_base: int = 1_000_000
     time_limit_s: Optional[float] = None
+    # Run the trials without the run's env.corridor_half_width_m: a trial then ends only by a
+    # fall, the goal or the time limit, as the thesis's tables count success (reaching 10 m).
+    # The code's cpg_mod env ends episodes 0.5 m sideways (ablation corridor_code/code_env_mod).
+    ignore_corridor: bool = False
     n_workers: int = 2
     # Robustness evaluation: an active eval.noise / eval.randomize / eval.push replaces the run's
     # env.* for the trials (e.g. eval.noise.imu_angle_std_rad=0.05); an inactive one keeps the

@@ -254,11 +254,14 @@ def evaluate_policy(cfg: Config, root: Path, policy: str, out_dir: Path) -> dict
 
 
 def evaluation_env(cfg: Config):
-    """The env config trials run in: the run's, with ``eval.time_limit_s`` and the robustness
-    settings ``eval.noise`` / ``eval.randomize`` / ``eval.push`` in place of the training ones."""
+    """The env config trials run in: the run's, with ``eval.time_limit_s``, without its corridor
+    if ``eval.ignore_corridor``, and with the robustness settings ``eval.noise`` /
+    ``eval.randomize`` / ``eval.push`` in place of the training ones."""
     env_cfg = cfg.env
     if cfg.eval.time_limit_s is not None:
         env_cfg = dataclasses.replace(env_cfg, eval_time_limit_s=cfg.eval.time_limit_s)
+    if cfg.eval.ignore_corridor:
+        env_cfg = dataclasses.replace(env_cfg, corridor_half_width_m=None)
     for key in ("noise", "randomize", "push"):
         override = getattr(cfg.eval, key)
         if override.active or not cfg.eval.inherit_perturbations:
@@ -273,9 +276,12 @@ ALGORITHM_POLICIES = {"ppo": ("deterministic", "stochastic", "expected"), "sac":
 
 
 def perturbation_settings(cfg: Config) -> dict[str, Any]:
-    """The noise, randomisation and push the trials run under (after ``evaluation_env``)."""
+    """The noise, randomisation and push the trials run under (after ``evaluation_env``), and
+    the corridor that ends them (null: none)."""
     env_cfg = evaluation_env(cfg)
-    return {key: dataclasses.asdict(getattr(env_cfg, key)) for key in ("noise", "randomize", "push")}
+    settings: dict[str, Any] = {key: dataclasses.asdict(getattr(env_cfg, key)) for key in ("noise", "randomize", "push")}
+    settings["corridor_half_width_m"] = env_cfg.corridor_half_width_m
+    return settings
 
 
 def evaluation_policies(cfg: Config) -> list[str]:

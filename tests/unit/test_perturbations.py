@@ -182,3 +182,27 @@ def test_energy_weight_and_velocity_cap_change_the_reward_only_when_set():
     assert np.all(energy_rewards <= plain_rewards + 1e-12) and np.any(energy_rewards < plain_rewards)
     _, capped, _, _ = rollout(["env.reward.v_max_mps=0.05"], steps=100)
     assert np.all(capped <= plain_rewards + 1e-12)
+
+
+def test_ignore_corridor_keeps_a_trial_that_leaves_the_runs_corridor():
+    import dataclasses
+
+    from gaitlab.learn.evaluate import evaluation_env, perturbation_settings
+
+    cfg = load_config(["method=cpg_mod", "env.corridor_half_width_m=0.5"])  # the code cpg_mod env's corridor
+    ended = []
+    for ignore in (False, True):
+        run_cfg = dataclasses.replace(cfg, eval=dataclasses.replace(cfg.eval, ignore_corridor=ignore))
+        env = LocomotionEnv(dataclasses.replace(run_cfg, env=evaluation_env(run_cfg)), evaluation=True)
+        try:
+            env.reset(seed=0)
+            # the base 0.6 m to the side, upright and at rest: only a corridor can end this step
+            p.resetBasePositionAndOrientation(env.robot.body, [0.0, 0.6, 0.47], [0, 0, 0, 1],
+                                              physicsClientId=env.client)
+            _, _, terminated, _, info = env.step(env.actions.hold_action(env.actions.cpg.params))
+            ended.append(terminated)
+            assert not info["fell"] and not info["reached_goal"]
+        finally:
+            env.close()
+        assert perturbation_settings(run_cfg)["corridor_half_width_m"] == (None if ignore else 0.5)
+    assert ended == [True, False]
