@@ -1,0 +1,8 @@
+- task=evaluate
+- run_dir='multirun/ablation_cpg_r2/code_env_mod/plain-cpg_mod/seed=1'
+- eval.ignore_corridor=true
+- eval.episodes=20
+- eval.deterministic=false
+- eval.extra_policies=[expected]
+- eval.out_dir='multirun/ablation_cpg_r2/code_env_mod/plain-cpg_mod/seed=1/no_corridor'
+- eval.n_workers=1
