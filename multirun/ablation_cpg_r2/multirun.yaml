@@ -120,11 +120,11 @@ hydra:
     - method=cpg_mod
     - train.progress_bar=false
     - ablation=code_start
-    - seed=1
+    - seed=0
   job:
     name: gaitlab
     chdir: false
-    override_dirname: ablation=code_start,experiment=ablation_cpg,method=cpg_mod,seed=1,train.progress_bar=false,train.update_threads=1
+    override_dirname: ablation=code_start,experiment=ablation_cpg,method=cpg_mod,seed=0,train.progress_bar=false,train.update_threads=1
     id: ???
     num: ???
     config_name: config
@@ -172,7 +172,7 @@ hydra:
       hydra/output: default
   verbose: false
 task: train
-seed: 1
+seed: 0
 env:
   name: plain
   goal_m: 10.0
@@ -371,6 +371,7 @@ eval:
   model: best
   seed_base: 1000000
   time_limit_s: null
+  ignore_corridor: false
   n_workers: 2
   noise:
     imu_angle_std_rad: 0.0
