@@ -119,12 +119,12 @@ hydra:
     - train.update_threads=1
     - method=cpg_mod
     - train.progress_bar=false
-    - ablation=code_start
-    - seed=0
+    - ablation=time_limit_terminal
+    - seed=1
   job:
     name: gaitlab
     chdir: false
-    override_dirname: ablation=code_start,experiment=ablation_cpg,method=cpg_mod,seed=0,train.progress_bar=false,train.update_threads=1
+    override_dirname: ablation=time_limit_terminal,experiment=ablation_cpg,method=cpg_mod,seed=1,train.progress_bar=false,train.update_threads=1
     id: ???
     num: ???
     config_name: config
@@ -154,7 +154,7 @@ hydra:
       perturb: null
       policy: null
       experiment: ablation_cpg
-      ablation: code_start
+      ablation: time_limit_terminal
       collect: default
       vae: default
       algo: ppo
@@ -172,7 +172,7 @@ hydra:
       hydra/output: default
   verbose: false
 task: train
-seed: 0
+seed: 1
 env:
   name: plain
   goal_m: 10.0
@@ -184,8 +184,8 @@ env:
   max_base_speed_mps: 20.0
   random_cpg_init: true
   clip_observations: false
-  time_limit_terminal: false
-  start_pose: stand
+  time_limit_terminal: true
+  start_pose: pattern
   angular_rate_frame: body
   vision: false
   latent_dim: 16
@@ -298,7 +298,7 @@ sim:
   motor_max_force_nm: 30.0
   gravity_mps2: 9.81
   lores_meshes: false
-  hold_abduction: false
+  hold_abduction: true
 control:
   action_repeat: 1
 ppo:
@@ -430,7 +430,7 @@ video:
   overlay: true
   progress_bar: true
 experiment_name: ablation_cpg_r2
-variant: code_start
+variant: time_limit_terminal
 run_dir: outputs/${env.name}-${method.name}${algo.dir_suffix}/seed=${seed}
 overwrite: false
 collect:
