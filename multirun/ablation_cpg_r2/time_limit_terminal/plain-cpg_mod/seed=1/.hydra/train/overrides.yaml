@@ -1,0 +1,6 @@
+- ablation=time_limit_terminal
+- method=cpg_mod
+- seed=1
+- experiment=ablation_cpg
+- train.update_threads=1
+- train.progress_bar=False
