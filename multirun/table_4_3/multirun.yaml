@@ -117,13 +117,13 @@ hydra:
     - experiment=table_4_3
     - train.total_timesteps=3000000
     - train.update_threads=1
-    - method=cpg_mod
-    - seed=2
+    - method=direct
     - train.progress_bar=false
+    - seed=2
   job:
     name: gaitlab
     chdir: false
-    override_dirname: experiment=table_4_3,method=cpg_mod,seed=2,train.progress_bar=false,train.total_timesteps=3000000,train.update_threads=1
+    override_dirname: experiment=table_4_3,method=direct,seed=2,train.progress_bar=false,train.total_timesteps=3000000,train.update_threads=1
     id: ???
     num: ???
     config_name: config
@@ -157,7 +157,7 @@ hydra:
       vae: default
       algo: ppo
       ppo: plain
-      method: cpg_mod
+      method: direct
       env: plain
       hydra/env: default
       hydra/callbacks: null
@@ -243,9 +243,9 @@ env:
     - 6.0
     direction_deg: 90.0
 method:
-  name: cpg_mod
+  name: direct
   residual_rad: 0.1
-  action_mapping: clip
+  action_mapping: affine
   residual_mapping: code
   hip_range_rad:
   - -1.0
@@ -369,6 +369,7 @@ eval:
   model: best
   seed_base: 1000000
   time_limit_s: null
+  ignore_corridor: false
   n_workers: 2
   noise:
     imu_angle_std_rad: 0.0
