@@ -100,8 +100,8 @@ def load_policy(model_path: Path, vecnormalize_path: Path):
 
 
 def trial(model, normalise, seed: int, deterministic: bool, overrides: list[str],
-          method: str = "cpg") -> tuple[float, float, bool]:
-    """(final x [m], time [s], reached the goal) of one 40 s evaluation-mode trial."""
+          method: str = "cpg") -> tuple[float, float, bool, float]:
+    """(final x [m], time [s], reached the goal, final y [m]) of one 40 s evaluation-mode trial."""
     env = LocomotionEnv(load_config(["env=plain", f"method={method}", CODE_ABSOLUTE_PHASE_OFFSETS, *overrides]),
                         evaluation=True)
     try:
@@ -110,13 +110,13 @@ def trial(model, normalise, seed: int, deterministic: bool, overrides: list[str]
             action, _ = model.predict(normalise(code_observation(env)), deterministic=deterministic)
             _, _, terminated, truncated, info = env.step(gaitlab_action(action))
             if terminated or truncated:
-                return info["x_m"], info["t_s"], info["reached_goal"]
+                return info["x_m"], info["t_s"], info["reached_goal"], info["y_m"]
     finally:
         env.close()
 
 
 def code_trial(env_class, model, normalise, seed: int, deterministic: bool,
-               limit_steps: int = 20_000) -> tuple[float, float, bool]:
+               limit_steps: int = 20_000) -> tuple[float, float, bool, float]:
     """The same trial in the thesis code's own env (``rerun_thesis_code.make_env_class``), its
     10 s training limit raised to gaitlab's 40 s evaluation limit."""
     env = env_class()
@@ -129,8 +129,8 @@ def code_trial(env_class, model, normalise, seed: int, deterministic: bool,
             obs, _, terminated, truncated, _ = env.step(action)
             steps += 1
             if terminated or truncated:
-                y = float(env.code.quadruped.pos[1])  # the code's forward axis
-                return y, steps / 500.0, y > env.code.quadruped.goal
+                forward, lateral = float(env.code.quadruped.pos[1]), float(env.code.quadruped.pos[0])  # its +y is forward
+                return forward, steps / 500.0, forward > env.code.quadruped.goal, -lateral
     finally:
         env.code.close()
 
@@ -144,6 +144,8 @@ def main() -> int:
                         help="cpg_mod: a policy of the code's modulating env (15 actions)")
     parser.add_argument("--code-dir", type=Path,
                         help="run the trials in the thesis code's own env (a checkout of d6d5d8d) instead of gaitlab's")
+    parser.add_argument("--per-trial", action="store_true",
+                        help="print each trial's end: final x and y, time, goal (a 0.5 m |y| means a corridor exit)")
     parser.add_argument("overrides", nargs="*", help="gaitlab config overrides, e.g. env.start_pose=stand")
     args = parser.parse_args()
     model, normalise = load_policy(args.model, args.vecnormalize)
@@ -157,6 +159,9 @@ def main() -> int:
         else:
             results = [trial(model, normalise, 1_000_000 + i, deterministic, args.overrides, args.method)
                        for i in range(args.trials)]
+        if args.per_trial:
+            for i, (x_end, t_end, goal, y_end) in enumerate(results):
+                print(f"  trial {i}: x {x_end:.2f} m, y {y_end:.2f} m, {t_end:.1f} s, goal {goal}")
         x = np.array([r[0] for r in results])
         goal_times = [r[1] for r in results if r[2]]
         print(f"{'deterministic' if deterministic else 'stochastic'}: success {sum(r[2] for r in results)}/{len(results)}, "

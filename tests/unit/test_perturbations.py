@@ -2,6 +2,7 @@
 pushes, the energy count behind the cost of transport. Defaults leave the env unchanged
 (tests/unit/test_env_golden.py)."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -11,7 +12,7 @@ import pytest
 from gaitlab.config import NoiseConfig, load_config
 from gaitlab.envs.locomotion import LocomotionEnv
 from gaitlab.envs.noise import ActuationDelay, SensorNoise
-from gaitlab.learn.evaluate import GRAVITY_MPS2, run_trial
+from gaitlab.learn.evaluate import GRAVITY_MPS2, evaluation_env, perturbation_settings, run_trial
 
 GAIT = np.array([3.0, 0.2, 0.05, 0.3, 0.7, 0.0, 0.7])
 
@@ -185,10 +186,6 @@ def test_energy_weight_and_velocity_cap_change_the_reward_only_when_set():
 
 
 def test_ignore_corridor_keeps_a_trial_that_leaves_the_runs_corridor():
-    import dataclasses
-
-    from gaitlab.learn.evaluate import evaluation_env, perturbation_settings
-
     cfg = load_config(["method=cpg_mod", "env.corridor_half_width_m=0.5"])  # the code cpg_mod env's corridor
     ended = []
     for ignore in (False, True):
