@@ -13,6 +13,8 @@ from dataclasses import dataclass
 from typing import Any, Optional, Sequence
 
 
+from scipy import stats
+
 from analysis import collect
 from analysis.collect import Run
 from gaitlab import runs
@@ -79,6 +81,15 @@ def _progress_numbers(run: Run) -> tuple[float, float, float]:
     return float(rewards.iloc[-1]), float(rewards.max()), float(lengths.iloc[-1]) if len(lengths) else math.nan
 
 
+def seeds_fisher_p(reached: int, seeds: int, reference_reached: int, reference_seeds: int) -> float:
+    """Two-sided Fisher exact p that two variants' seeds reach the reward threshold equally often.
+
+    Seeds, not trials, are the unit: a seed's trials share one policy, so pooling them as
+    independent draws would overstate the evidence."""
+    table = [[reached, seeds - reached], [reference_reached, reference_seeds - reference_reached]]
+    return float(stats.fisher_exact(table, alternative="two-sided").pvalue)
+
+
 def ablation_row(group: AblationGroup, reference: Optional[AblationGroup], reward_threshold: float) -> dict[str, Any]:
     """Training and evaluation numbers of one ablation row, pooled over its seeds."""
     final_r, best_r, final_len = zip(*(_progress_numbers(run) for run in group.runs))
@@ -91,6 +102,12 @@ def ablation_row(group: AblationGroup, reference: Optional[AblationGroup], rewar
     x_low, x_high = collect.bootstrap_ci(final_x)
     crossings = [collect.first_reward_crossing(run, reward_threshold) for run in group.runs]
     steps = sorted({run.timesteps for run in group.runs if run.timesteps is not None})
+    reached = sum(c is not None for c in crossings)
+    fisher_p = math.nan
+    if reference is not None and group.variant != reference.variant:
+        reference_reached = sum(collect.first_reward_crossing(run, reward_threshold) is not None
+                                for run in reference.runs)
+        fisher_p = seeds_fisher_p(reached, len(group.runs), reference_reached, len(reference.runs))
     return {
         "experiment": group.experiment, "variant": group.variant, "method": group.method,
         "policy": group.policy, "model": group.model,
@@ -100,7 +117,8 @@ def ablation_row(group: AblationGroup, reference: Optional[AblationGroup], rewar
         "final_ep_rew_mean": collect.finite_mean(final_r), "best_ep_rew_mean": collect.finite_mean(best_r),
         "final_ep_len_mean": collect.finite_mean(final_len),
         "reward_threshold": reward_threshold,
-        "reward_seeds_reached": sum(c is not None for c in crossings),
+        "reward_seeds_reached": reached,
+        "reward_seeds_fisher_p_vs_default": fisher_p,
         "reward_timesteps": collect.finite_mean([float(c) for c in crossings if c is not None]),
         "reward_per_seed": ";".join("never" if c is None else str(c) for c in crossings),
         "mean_final_x_m": collect.finite_mean(final_x), "mean_final_x_m_ci_low": x_low, "mean_final_x_m_ci_high": x_high,
@@ -121,7 +139,8 @@ def ablation_markdown(experiment: str, rows: list[dict[str, Any]]) -> str:
     """Markdown of one ablation sweep."""
     headers = ["Variant", "Method", "Differs from default in", "Eval policy", "Seeds", "Timesteps",
                "Final / best ep_rew_mean", "Final ep_len_mean", "Steps to reward ≥ threshold (seeds)",
-               "Mean final pose [m] [95% CI]", "Mean lateral drift [m]", "Success rate [95% Wilson]"]
+               "Seeds reaching it vs default [Fisher p]", "Mean final pose [m] [95% CI]", "Mean lateral drift [m]",
+               "Success rate [95% Wilson]"]
     body = []
     for r in rows:
         reached = f"{_fmt(r['reward_timesteps'])} ({r['reward_seeds_reached']}/{r['n_seeds']})"
@@ -132,17 +151,19 @@ def ablation_markdown(experiment: str, rows: list[dict[str, Any]]) -> str:
                    f"[{100 * r['success_rate_ci_low']:.0f}%, {100 * r['success_rate_ci_high']:.0f}%]")
         differs = r["differs_in"] or ("—" if r["has_reference"] or r["variant"] == REFERENCE_VARIANT
                                       else "no default run to compare (see conf/ablation/)")
+        fisher = "—" if differs == "—" else _fmt(r["reward_seeds_fisher_p_vs_default"], 2)
         body.append([r["variant"], collect.METHOD_LABELS.get(r["method"], r["method"]), differs,
                      f"{r['policy']}, {r['model']} model", r["seeds"], r["timesteps"],
                      f"{_fmt(r['final_ep_rew_mean'])} / {_fmt(r['best_ep_rew_mean'])}", _fmt(r["final_ep_len_mean"]),
-                     reached, pose, _fmt(r["mean_abs_final_y_m"], 2), success])
+                     reached, fisher, pose, _fmt(r["mean_abs_final_y_m"], 2), success])
     threshold = rows[0]["reward_threshold"] if rows else math.nan
     lines = ["| " + " | ".join(headers) + " |", "|" + "---|" * len(headers)]
     lines += ["| " + " | ".join(row) + " |" for row in body]
     note = (f"One row per variant (conf/ablation/), method and evaluation policy; seeds pooled. ep_rew_mean is SB3's "
             f"mean over the last 100 training episodes (final: at the end of training; best: the maximum over "
             f"rollouts); steps to reward: first rollout whose ep_rew_mean reaches {threshold:,.0f}, mean over the seeds "
-            f"that reached it. Mean final pose: mean over seeds of each seed's mean over its trials (95 % percentile "
+            f"that reached it; Fisher p: two-sided exact test of that seed count against the default variant's (seeds "
+            f"as the unit). Mean final pose: mean over seeds of each seed's mean over its trials (95 % percentile "
             f"bootstrap over seeds); success pools the trials (95 % Wilson). Lateral drift: mean |final_y_m|.")
     return "\n\n".join([f"### Ablation: {experiment}", "\n".join(lines), note])
 

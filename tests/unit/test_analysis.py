@@ -18,7 +18,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from analysis import collect, falls, make_figures, make_tables
+from analysis import ablation, collect, falls, make_figures, make_tables
 
 REPO = Path(__file__).resolve().parents[2]
 FIXTURE = REPO / "tests" / "fixtures" / "analysis"
@@ -379,3 +379,14 @@ def test_slope_gait_figures_take_a_successful_trial_from_any_table(tmp_path):
     groups = [g for groups in collect.group_runs(collect.load_runs([tmp_path])).values() for g in groups]
     run, _, success = make_figures.best_trace(groups, ("table_4_5", "table_4_7"))
     assert collect.table_of(run) == "table_4_7" and success
+
+
+def test_seed_level_fisher_p_matches_the_hypergeometric_tail():
+    # 3 of 3 seeds learn against 0 of 5: only this table is as extreme, P = 1 / C(8, 3)
+    assert ablation.seeds_fisher_p(3, 3, 0, 5) == pytest.approx(1 / 56)
+    # 2 of 3 against 0 of 5: P(X = 2) = C(3, 2) C(5, 0) / C(8, 2) = 3/28; X = 0, 1 are likelier
+    assert ablation.seeds_fisher_p(2, 3, 0, 5) == pytest.approx(3 / 28)
+    assert ablation.seeds_fisher_p(1, 1, 2, 2) == pytest.approx(1.0)
+    rows = pd.read_csv(EXPECTED / "ablation_cpg.csv")
+    assert rows.loc[rows["variant"] == "default", "reward_seeds_fisher_p_vs_default"].isna().all()
+    assert (rows.loc[rows["variant"] == "mapping_affine", "reward_seeds_fisher_p_vs_default"] == 1.0).all()
