@@ -14,9 +14,13 @@ the robot.
     python analysis/reference/thesis_policy_in_gaitlab.py --model <dir>/best_model.zip \\
         --vecnormalize <dir>/vec_normalize.pkl --trials 20
 
-Measured (20 trials per policy, gaitlab defaults, evaluation seeds 1,000,000 + i): deterministic
-17/20 reach 10 m (mean final x 9.05 m, goal time 13.2 s), sampled 17/20 (8.53 m, 12.2 s);
-the thesis reports 98 % and 11.92 s for this policy in its own env.
+Measured (20 trials per policy, evaluation seeds 1,000,000 + i; per-trial output in
+analysis/reference/author_policy_trials/): with the code's absolute start phases (this script's
+default) and gaitlab's defaults otherwise, deterministic 20/20 reach 10 m (13.2 s) and sampled
+20/20 (12.0 s); adding the code's start (env.start_pose=stand sim.hold_abduction=false),
+deterministic 18/20 (9.32 m, 13.2 s), sampled 20/20 (12.2 s). The code's own env: 17/20
+(8.95 m, 13.2 s) and 20/20 (12.1 s). With gaitlab's start phase instead, 17/20 and 17/20.
+The thesis reports 98 % and 11.92 s for this policy in its own env.
 """
 
 from __future__ import annotations
