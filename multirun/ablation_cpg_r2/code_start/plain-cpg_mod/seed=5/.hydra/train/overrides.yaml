@@ -1,0 +1,6 @@
+- ablation=code_start
+- method=cpg_mod
+- seed=5
+- experiment=ablation_cpg
+- train.update_threads=1
+- train.progress_bar=False
