@@ -119,12 +119,12 @@ hydra:
     - train.update_threads=1
     - method=cpg_mod
     - train.progress_bar=false
-    - ablation=time_limit_terminal
-    - seed=1
+    - ablation=default
+    - seed=3
   job:
     name: gaitlab
     chdir: false
-    override_dirname: ablation=time_limit_terminal,experiment=ablation_cpg,method=cpg_mod,seed=1,train.progress_bar=false,train.update_threads=1
+    override_dirname: ablation=default,experiment=ablation_cpg,method=cpg_mod,seed=3,train.progress_bar=false,train.update_threads=1
     id: ???
     num: ???
     config_name: config
@@ -154,7 +154,7 @@ hydra:
       perturb: null
       policy: null
       experiment: ablation_cpg
-      ablation: time_limit_terminal
+      ablation: default
       collect: default
       vae: default
       algo: ppo
@@ -172,7 +172,7 @@ hydra:
       hydra/output: default
   verbose: false
 task: train
-seed: 1
+seed: 3
 env:
   name: plain
   goal_m: 10.0
@@ -184,7 +184,7 @@ env:
   max_base_speed_mps: 20.0
   random_cpg_init: true
   clip_observations: false
-  time_limit_terminal: true
+  time_limit_terminal: false
   start_pose: pattern
   angular_rate_frame: body
   vision: false
@@ -430,7 +430,7 @@ video:
   overlay: true
   progress_bar: true
 experiment_name: ablation_cpg_r2
-variant: time_limit_terminal
+variant: default
 run_dir: outputs/${env.name}-${method.name}${algo.dir_suffix}/seed=${seed}
 overwrite: false
 collect:
