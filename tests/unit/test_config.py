@@ -111,6 +111,15 @@ def test_the_code_env_mod_row_is_the_thesis_codes_plain_cpg_mod_env():
     assert cfg.env.time_limit_terminal is True and cfg.train.n_envs == 1
 
 
+def test_table_4_3_code_env_is_table_4_3_with_the_code_env_mod_switches_evaluated_without_the_corridor():
+    preset = load_config(["experiment=table_4_3_code_env"])
+    row = load_config(["experiment=ablation_cpg", "ablation=code_env_mod", "method=cpg_mod"])
+    assert preset.method.name == "cpg_mod" and preset.experiment_name == "table_4_3_code_env"
+    assert preset.variant == "code_env_mod" and preset.train.total_timesteps == 3_000_000
+    assert (preset.env, preset.sim) == (row.env, row.sim)  # the same env as the ablation row
+    assert preset.eval.ignore_corridor is True and row.eval.ignore_corridor is False
+
+
 @pytest.mark.parametrize("variant, n_envs", [("default", 1), ("angular_text", 1), ("n_envs_8", 8), ("n_envs_32", 32)])
 def test_ablation_round_2_trains_one_env_unless_the_row_changes_the_env_count(variant, n_envs):
     train = load_config(["experiment=ablation_cpg", f"ablation={variant}", "method=cpg"]).train
