@@ -120,11 +120,11 @@ hydra:
     - method=cpg_mod
     - train.progress_bar=false
     - ablation=default
-    - seed=3
+    - seed=4
   job:
     name: gaitlab
     chdir: false
-    override_dirname: ablation=default,experiment=ablation_cpg,method=cpg_mod,seed=3,train.progress_bar=false,train.update_threads=1
+    override_dirname: ablation=default,experiment=ablation_cpg,method=cpg_mod,seed=4,train.progress_bar=false,train.update_threads=1
     id: ???
     num: ???
     config_name: config
@@ -172,7 +172,7 @@ hydra:
       hydra/output: default
   verbose: false
 task: train
-seed: 3
+seed: 4
 env:
   name: plain
   goal_m: 10.0
