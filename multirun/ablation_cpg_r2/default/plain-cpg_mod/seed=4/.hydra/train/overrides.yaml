@@ -1,0 +1,6 @@
+- ablation=default
+- method=cpg_mod
+- seed=4
+- experiment=ablation_cpg
+- train.update_threads=1
+- train.progress_bar=False
