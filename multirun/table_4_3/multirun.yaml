@@ -119,11 +119,11 @@ hydra:
     - train.update_threads=1
     - method=direct
     - train.progress_bar=false
-    - seed=2
+    - seed=1
   job:
     name: gaitlab
     chdir: false
-    override_dirname: experiment=table_4_3,method=direct,seed=2,train.progress_bar=false,train.total_timesteps=3000000,train.update_threads=1
+    override_dirname: experiment=table_4_3,method=direct,seed=1,train.progress_bar=false,train.total_timesteps=3000000,train.update_threads=1
     id: ???
     num: ???
     config_name: config
@@ -170,7 +170,7 @@ hydra:
       hydra/output: default
   verbose: false
 task: train
-seed: 2
+seed: 1
 env:
   name: plain
   goal_m: 10.0
