@@ -12,7 +12,6 @@ import math
 from dataclasses import dataclass
 from typing import Any, Optional, Sequence
 
-
 from scipy import stats
 
 from analysis import collect
@@ -90,6 +89,11 @@ def seeds_fisher_p(reached: int, seeds: int, reference_reached: int, reference_s
     return float(stats.fisher_exact(table, alternative="two-sided").pvalue)
 
 
+def _crossings(group: AblationGroup, reward_threshold: float) -> list[Optional[int]]:
+    """Per seed, the first timestep whose ep_rew_mean reaches the threshold (None: never)."""
+    return [collect.first_reward_crossing(run, reward_threshold) for run in group.runs]
+
+
 def ablation_row(group: AblationGroup, reference: Optional[AblationGroup], reward_threshold: float) -> dict[str, Any]:
     """Training and evaluation numbers of one ablation row, pooled over its seeds."""
     final_r, best_r, final_len = zip(*(_progress_numbers(run) for run in group.runs))
@@ -100,13 +104,12 @@ def ablation_row(group: AblationGroup, reference: Optional[AblationGroup], rewar
     n_trials = sum(len(t) for t in trials)
     s_low, s_high = collect.wilson_ci(successes, n_trials)
     x_low, x_high = collect.bootstrap_ci(final_x)
-    crossings = [collect.first_reward_crossing(run, reward_threshold) for run in group.runs]
+    crossings = _crossings(group, reward_threshold)
     steps = sorted({run.timesteps for run in group.runs if run.timesteps is not None})
     reached = sum(c is not None for c in crossings)
     fisher_p = math.nan
     if reference is not None and group.variant != reference.variant:
-        reference_reached = sum(collect.first_reward_crossing(run, reward_threshold) is not None
-                                for run in reference.runs)
+        reference_reached = sum(c is not None for c in _crossings(reference, reward_threshold))
         fisher_p = seeds_fisher_p(reached, len(group.runs), reference_reached, len(reference.runs))
     return {
         "experiment": group.experiment, "variant": group.variant, "method": group.method,
