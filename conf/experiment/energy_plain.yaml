@@ -1,6 +1,6 @@
 # @package _global_
 # Issue 13: plain PPO+CPG+mod with an energy term in the reward, Table 4.3's setup otherwise
-# (Table 4.2 hyperparameters, one env), 3·10^6 steps, seeds 0 and 1.
+# (Table 4.2 hyperparameters, one env), 3·10^6 steps, seeds 3 and 4.
 #   python -m gaitlab --multirun experiment=energy_plain
 # energy_weight = 5 per joule: per step the term costs w·P·dt against the progress term's
 # 10·v, a ratio of w·CoT·m·g·dt/10 = 5 × 0.53 × 25.6 kg × 9.81 m/s² × 0.002 s / 10 ≈ 13 % for the
@@ -23,4 +23,7 @@ train:
 hydra:
   sweeper:
     params:
-      seed: 0,1
+      # Seeds 3 and 4: Table 4.3's PPO+CPG+mod row has them at the same config without the
+      # energy term (its seeds 0-2 never learned, a draw of the bimodal outcome, RESULTS §2), so
+      # each run here is compared with the same seed's default run: a paired comparison.
+      seed: 3,4
