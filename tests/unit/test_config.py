@@ -126,6 +126,12 @@ def test_ablation_round_2_trains_one_env_unless_the_row_changes_the_env_count(va
     assert train.n_envs == n_envs and (train.vec_env == "dummy") == (n_envs == 1)
 
 
+@pytest.mark.parametrize("experiment", ["table_4_3", "table_4_5", "table_4_7", "vision_ablation", "robust_slope"])
+def test_the_thesis_table_presets_train_one_env_as_the_thesis_code_did(experiment):
+    train = load_config([f"experiment={experiment}", "method=cpg_mod"]).train  # train.py: DummyVecEnv([one env])
+    assert (train.n_envs, train.vec_env, train.n_workers) == (1, "dummy", 1)
+
+
 @pytest.mark.parametrize("algo", ["ppo", "sac", "td3"])
 def test_every_algorithm_composes_with_every_method(algo):
     for method in ("direct", "cpg", "cpg_mod"):
@@ -153,7 +159,7 @@ def test_issue_13_training_presets_change_only_what_they_study(experiment, env, 
     assert (cfg.env.name, cfg.method.name, cfg.experiment_name) == (env, "cpg_mod", experiment)
     assert cfg.env.noise.active == noisy and cfg.env.randomize.active == noisy
     assert cfg.env.reward.energy_weight == energy and cfg.env.push.impulse_ns == 0
-    assert cfg.train.n_envs == (1 if env == "plain" else 8)  # plain: Table 4.3's one env
+    assert cfg.train.n_envs == 1  # as the preset it perturbs (Table 4.3, Table 4.7)
     if noisy:
         assert (cfg.env.noise.imu_angle_std_rad, cfg.env.noise.imu_rate_std_radps) == (0.05, 0.2)
         assert cfg.env.randomize.friction == [0.4, 1.0] and cfg.eval.noise.active is False  # evaluated as trained
