@@ -1,0 +1,6 @@
+- method=cpg_mod
+- seed=4
+- experiment=table_4_3
+- train.total_timesteps=3000000
+- train.update_threads=1
+- train.progress_bar=False
