@@ -117,13 +117,13 @@ hydra:
     - experiment=table_4_3
     - train.total_timesteps=3000000
     - train.update_threads=1
-    - method=direct
+    - method=cpg_mod
     - train.progress_bar=false
-    - seed=1
+    - seed=4
   job:
     name: gaitlab
     chdir: false
-    override_dirname: experiment=table_4_3,method=direct,seed=1,train.progress_bar=false,train.total_timesteps=3000000,train.update_threads=1
+    override_dirname: experiment=table_4_3,method=cpg_mod,seed=4,train.progress_bar=false,train.total_timesteps=3000000,train.update_threads=1
     id: ???
     num: ???
     config_name: config
@@ -157,7 +157,7 @@ hydra:
       vae: default
       algo: ppo
       ppo: plain
-      method: direct
+      method: cpg_mod
       env: plain
       hydra/env: default
       hydra/callbacks: null
@@ -170,7 +170,7 @@ hydra:
       hydra/output: default
   verbose: false
 task: train
-seed: 1
+seed: 4
 env:
   name: plain
   goal_m: 10.0
@@ -243,9 +243,9 @@ env:
     - 6.0
     direction_deg: 90.0
 method:
-  name: direct
+  name: cpg_mod
   residual_rad: 0.1
-  action_mapping: affine
+  action_mapping: clip
   residual_mapping: code
   hip_range_rad:
   - -1.0
