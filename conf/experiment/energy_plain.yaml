@@ -7,6 +7,7 @@
 # plain PPO+CPG gait measured (cost of transport 0.53, multirun/ablation_cpg/code_reward_n1/
 # plain-cpg/seed=0): enough to matter, small beside walking.
 defaults:
+  - /envs: one
   - override /env: plain
   - override /ppo: plain
   - override /method: cpg_mod
@@ -17,9 +18,6 @@ env:
     energy_weight: 5.0
 train:
   total_timesteps: 3000000
-  n_envs: 1
-  vec_env: dummy
-  n_workers: 1
 hydra:
   sweeper:
     params:

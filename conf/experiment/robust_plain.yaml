@@ -5,6 +5,7 @@
 #   python -m gaitlab --multirun experiment=robustness "run_dir='multirun/robust_plain/plain-cpg_mod/seed=3'"
 # The perturbations: conf/training_perturb/issue13.yaml.
 defaults:
+  - /envs: one
   - /training_perturb: issue13
   - override /env: plain
   - override /ppo: plain
@@ -13,9 +14,6 @@ defaults:
 experiment_name: robust_plain
 train:
   total_timesteps: 3000000
-  n_envs: 1
-  vec_env: dummy
-  n_workers: 1
 hydra:
   sweeper:
     params:

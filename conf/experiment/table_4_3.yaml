@@ -4,17 +4,12 @@
 # Each job is one seeded run of 3·10^6 timesteps (issue 10's budget; the thesis trained 10^7:
 # add train.total_timesteps=10000000); results land in multirun/table_4_3/.
 defaults:
+  - /envs: one
   - override /env: plain
   - override /ppo: plain
 
 experiment_name: table_4_3
-# One env, as the thesis code trained: with the code's angular axes PPO+CPG learned in 3/3 seeds
-# with one env and 1/2 with 8 (RESULTS.md §1, round 2). One env runs ~600 steps/s on one core:
-# launch two seeds as two background commands to use both cores.
 train:
-  n_envs: 1
-  vec_env: dummy
-  n_workers: 1
   total_timesteps: 3000000
 hydra:
   sweeper:

@@ -5,6 +5,7 @@
 # analysis puts it in Table 4.7 as the row "PPO+CPG+mod (env.vision=false)".
 #   python -m gaitlab --multirun experiment=vision_ablation
 defaults:
+  - /envs: one
   - override /env: slope
   - override /ppo: slope_small
   - override /method: cpg_mod
@@ -12,14 +13,7 @@ defaults:
 experiment_name: vision_ablation
 env:
   vision: false
-# One env, as the thesis code trained every env (its train.py: a DummyVecEnv of one); on plain,
-# 8 envs learned PPO+CPG+mod in 0 of 3 seeds where one env did in 2 of 2 (RESULTS.md §1,
-# ablation round 2). Expect ~650 steps/s with vision on one core (plain 1 env: 904, vision costs
-# 1.39x per step; README performance table): run two seeds side by side.
 train:
-  n_envs: 1
-  vec_env: dummy
-  n_workers: 1
   total_timesteps: 5000000
 hydra:
   sweeper:
