@@ -29,12 +29,18 @@ def describe(settings: dict[str, Any]) -> str:
     push = settings.get("push") or {}
     if push.get("impulse_ns"):
         parts.append(f"push={push['impulse_ns']:g}Ns@{push.get('direction_deg')}deg")
+    reward = settings.get("reward") or {}
+    if reward.get("energy_weight"):
+        parts.append(f"energy_weight={reward['energy_weight']:g}")
+    if reward.get("v_max_mps") is not None:
+        parts.append(f"v_max_mps={reward['v_max_mps']:g}")
     return ", ".join(parts) or "none"
 
 
 def training_setting(run: Run) -> str:
-    """What the run trained under, in the same words."""
-    return describe({key: run.get(f"env.{key}") or {} for key in ("noise", "randomize", "push")})
+    """What the run trained under, in the same words: its perturbations and the reward terms
+    beyond the thesis's (an energy-weighted run is not pooled with the default one)."""
+    return describe({key: run.get(f"env.{key}") or {} for key in ("noise", "randomize", "push", "reward")})
 
 
 def robustness_rows(loaded: Sequence[Run]) -> list[dict[str, Any]]:

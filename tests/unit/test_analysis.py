@@ -18,7 +18,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from analysis import ablation, collect, falls, make_figures, make_tables
+from analysis import ablation, collect, falls, make_figures, make_tables, robustness
 
 REPO = Path(__file__).resolve().parents[2]
 FIXTURE = REPO / "tests" / "fixtures" / "analysis"
@@ -186,6 +186,14 @@ def test_robustness_table_sets_each_perturbation_beside_the_nominal_evaluation()
     assert list(push["evaluated_with"]) == ["push=15Ns@90.0deg"] and list(push["policy"]) == ["deterministic"]
     assert set(cpg_mod["seeds"]) == {"0, 1"} and set(cpg_mod["trials"]) == {6}
     assert set(cpg_mod["trained_with"]) == {"none"}
+
+
+def test_robustness_training_setting_names_reward_terms_so_energy_runs_stay_apart():
+    # an energy-weighted run (experiment=energy_plain) must not pool with the default run of its seed
+    assert robustness.describe({"reward": {"energy_weight": 0.0, "v_max_mps": None}}) == "none"
+    assert robustness.describe({"reward": {"energy_weight": 5.0, "v_max_mps": None}}) == "energy_weight=5"
+    assert robustness.describe({"noise": {"imu_angle_std_rad": 0.05}, "reward": {"energy_weight": 5.0, "v_max_mps": 1.2}}) \
+        == "imu_angle_std_rad=0.05, energy_weight=5, v_max_mps=1.2"
 
 
 # ------------------------------------------------------------------------------------------
