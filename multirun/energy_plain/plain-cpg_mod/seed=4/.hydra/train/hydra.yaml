@@ -150,6 +150,7 @@ hydra:
       perturb: null
       policy: null
       experiment: energy_plain
+      envs: one
       collect: default
       vae: default
       algo: ppo
