@@ -1,5 +1,6 @@
 """Every preset composes; bad values fail at start with a message naming the key."""
 
+import dataclasses
 import subprocess
 import sys
 
@@ -172,6 +173,18 @@ def test_every_robustness_setting_names_itself_and_perturbs_only_the_evaluation(
     assert cfg.eval.tag
     assert cfg.eval.noise.active or cfg.eval.randomize.active or cfg.eval.push.active
     assert not (cfg.env.noise.active or cfg.env.randomize.active or cfg.env.push.active)
+
+
+@pytest.mark.parametrize("name, noisy, friction", [("clean", False, None), ("friction_low", False, [0.3, 0.3]),
+                                                    ("imu_noise", True, None)])
+def test_robustness_sweep_evaluates_a_noisy_run_under_exactly_the_named_setting(name, noisy, friction):
+    from gaitlab.learn.evaluate import evaluation_env
+
+    trained = load_config(["experiment=robust_plain"])  # IMU/joint noise, bias, friction [0.4, 1.0], payload, ...
+    sweep = load_config(["experiment=robustness", f"perturb={name}", "run_dir=unused"])
+    env = evaluation_env(dataclasses.replace(trained, eval=sweep.eval))  # as run_evaluate combines them
+    assert env.noise.active == noisy and env.noise.joint_angle_std_rad == 0 and env.noise.imu_bias_std_rad == 0
+    assert env.randomize.friction == friction and env.randomize.payload_kg is None and not env.push.active
 
 
 def test_algorithm_sweeps_put_each_algorithm_in_its_own_sweep_directory():
