@@ -46,7 +46,7 @@ import pandas as pd
 if __package__ in (None, ""):  # run as a script: make `analysis` importable
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from analysis import ablation, algorithms, collect, falls, gaits, robustness  # noqa: E402
+from analysis import ablation, algorithms, collect, falls, gaits, pairs, robustness  # noqa: E402
 from analysis.collect import Group, TableSpec  # noqa: E402
 from analysis.formatting import (  # noqa: E402
     fmt, fmt_ci, fmt_int, fmt_range, fmt_success, markdown_table, provenance, seeds_text, several_algorithms,
@@ -412,6 +412,12 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
     if rows:
         markdown = robustness.robustness_markdown(rows)
         write(out, "robustness", markdown, rows)
+        sections.append(markdown)
+
+    rows = pairs.paired_rows(loaded)
+    if rows:
+        markdown = pairs.paired_markdown(rows)
+        write(out, "issue13_pairs", markdown, rows)
         sections.append(markdown)
 
     rows = algorithms.algorithm_rows(evaluated, success, window)

@@ -18,7 +18,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from analysis import ablation, collect, falls, make_figures, make_tables, robustness
+from analysis import ablation, collect, falls, make_figures, make_tables, pairs, robustness
 
 REPO = Path(__file__).resolve().parents[2]
 FIXTURE = REPO / "tests" / "fixtures" / "analysis"
@@ -194,6 +194,33 @@ def test_robustness_training_setting_names_reward_terms_so_energy_runs_stay_apar
     assert robustness.describe({"reward": {"energy_weight": 5.0, "v_max_mps": None}}) == "energy_weight=5"
     assert robustness.describe({"noise": {"imu_angle_std_rad": 0.05}, "reward": {"energy_weight": 5.0, "v_max_mps": 1.2}}) \
         == "imu_angle_std_rad=0.05, energy_weight=5, v_max_mps=1.2"
+
+
+def test_issue_13_runs_are_paired_with_the_default_run_of_their_seed_and_policy(tmp_path):
+    header = "trial,seed,final_x_m,final_y_m,reached_goal,goal_time_s,fell,duration_s,return,cost_of_transport\n"
+    default = _copy_run("table_4_3/plain-cpg_mod/seed=0", tmp_path / "table_4_3" / "plain-cpg_mod" / "seed=0")
+    (default / "eval" / "trials.csv").write_text(header + "0,1,10.0,0,True,10.0,False,10.0,1,1.0\n"
+                                                           "1,2,3.0,0,False,,True,4.0,1,2.0\n")
+    energy = _copy_run("table_4_3/plain-cpg_mod/seed=0", tmp_path / "energy_plain" / "plain-cpg_mod" / "seed=0")
+    _edit_config(energy, "experiment_name", "energy_plain")
+    _edit_config(energy, "env.reward.energy_weight", 5.0)
+    (energy / "eval" / "trials.csv").write_text(header + "0,1,10.0,0,True,11.0,False,11.0,1,0.9\n"
+                                                          "1,2,10.0,0,True,13.0,False,13.0,1,0.6\n"
+                                                          "2,3,0.05,0,False,,True,1.0,1,\n")
+    unpaired = _copy_run("table_4_3/plain-cpg_mod/seed=0", tmp_path / "energy_plain" / "plain-cpg_mod" / "seed=7")
+    _edit_config(unpaired, "experiment_name", "energy_plain")
+    _edit_config(unpaired, "seed", 7)
+
+    rows = pairs.paired_rows(collect.load_runs([tmp_path]))
+    assert len(rows) == 1  # seed 7 has no default run to compare with
+    row = rows[0]
+    assert (row["experiment"], row["paired_with"], row["seed"], row["policy"]) == ("energy_plain", "table_4_3", 0, "deterministic")
+    assert (row["success_rate_default"], row["success_rate_variant"]) == (0.5, pytest.approx(2 / 3))
+    assert (row["goal_time_s_default"], row["goal_time_s_variant"]) == (10.0, 12.0)
+    assert (row["cost_of_transport_default"], row["cost_of_transport_variant"]) == (1.5, 0.75)  # the NaN trial left out
+    assert row["cost_of_transport_change"] == pytest.approx(-0.5)
+    assert "| energy_plain | table_4_3 | PPO+CPG+mod | 0 | deterministic | 50 % → 67 % | 10.00 → 12.00 | 1.50 → 0.75 | -50 % |" \
+        in pairs.paired_markdown(rows)
 
 
 # ------------------------------------------------------------------------------------------
