@@ -151,6 +151,7 @@ hydra:
       policy: null
       experiment: robust_plain
       training_perturb: issue13
+      envs: one
       collect: default
       vae: default
       algo: ppo
