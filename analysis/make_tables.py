@@ -410,7 +410,7 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
 
     rows = robustness.robustness_rows(loaded)
     if rows:
-        markdown = robustness.robustness_markdown(rows)
+        markdown = robustness.robustness_pivot_markdown(rows) + "\n\n" + robustness.robustness_markdown(rows)
         write(out, "robustness", markdown, rows)
         sections.append(markdown)
 

@@ -107,3 +107,22 @@ def robustness_markdown(rows: list[dict[str, Any]]) -> str:
             "seeds pooled per row: final pose is the mean over seeds (95 % percentile bootstrap), success pools the "
             "trials (95 % Wilson); CoT: median cost of transport of the pooled trials that moved more than 0.1 m.")
     return "\n\n".join(["### Robustness", "\n".join(lines), note])
+
+
+def robustness_pivot_markdown(rows: list[dict[str, Any]]) -> str:
+    """The robustness rows at a glance: one line per table, method, training setting and policy,
+    one column per evaluation (nominal first), each cell the pooled success rate and mean final pose."""
+    columns = [NOMINAL] + sorted({r["evaluation"] for r in rows} - {NOMINAL})
+    lines: dict[tuple, dict[str, str]] = {}
+    for r in rows:
+        key = (r["table"], collect.METHOD_LABELS.get(r["method"], r["method"]), r["trained_with"], r["policy"], r["seeds"])
+        lines.setdefault(key, {})[r["evaluation"]] = (f"{100 * r['success_rate']:.0f} % "
+                                                       f"({fmt(r['mean_final_x_m'], 1)} m, n={r['trials']})")
+    headers = ["Table", "Method", "Trained with", "Policy", "Seeds", *columns]
+    body = [list(key) + [cells.get(column, "—") for column in columns] for key, cells in lines.items()]
+    table = "\n".join(["| " + " | ".join(headers) + " |", "|" + "---|" * len(headers)]
+                      + ["| " + " | ".join(cells) + " |" for cells in body])
+    note = ("Success rate (mean final pose, trials pooled over the seeds) of each training setting and evaluation "
+            "policy under each robustness evaluation; the next table spells out each setting, with intervals.")
+    return "\n\n".join(["### Robustness at a glance", table, note])
+

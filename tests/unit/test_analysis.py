@@ -188,6 +188,17 @@ def test_robustness_table_sets_each_perturbation_beside_the_nominal_evaluation()
     assert set(cpg_mod["trained_with"]) == {"none"}
 
 
+def test_robustness_pivot_puts_each_evaluation_in_a_column_of_its_training_setting():
+    base = {"table": "table_4_3", "method": "cpg_mod", "policy": "stochastic", "seeds": "3, 4", "trials": 40}
+    rows = [{**base, "trained_with": "none", "evaluation": "nominal", "success_rate": 0.95, "mean_final_x_m": 9.62},
+            {**base, "trained_with": "none", "evaluation": "target", "success_rate": 0.85, "mean_final_x_m": -0.04},
+            {**base, "trained_with": "imu=0.05", "evaluation": "target", "success_rate": 1.0, "mean_final_x_m": 10.0}]
+    lines = robustness.robustness_pivot_markdown(rows).splitlines()
+    assert "| Table | Method | Trained with | Policy | Seeds | nominal | target |" in lines
+    assert "| table_4_3 | PPO+CPG+mod | none | stochastic | 3, 4 | 95 % (9.6 m, n=40) | 85 % (0.0 m, n=40) |" in lines
+    assert "| table_4_3 | PPO+CPG+mod | imu=0.05 | stochastic | 3, 4 | — | 100 % (10.0 m, n=40) |" in lines
+
+
 def test_robustness_training_setting_names_reward_terms_so_energy_runs_stay_apart():
     # an energy-weighted run (experiment=energy_plain) must not pool with the default run of its seed
     assert robustness.describe({"reward": {"energy_weight": 0.0, "v_max_mps": None}}) == "none"
