@@ -1,0 +1,6 @@
+- perturb=target
+- experiment=robustness
+- run_dir='multirun/table_4_3/plain-cpg_mod/seed=4'
+- eval.episodes=20
+- eval.deterministic=False
+- eval.extra_policies=[]
