@@ -18,10 +18,11 @@ class Payload:
     """A collision-free box of variable mass held on the trunk by a fixed constraint."""
 
     HEIGHT_M = 0.12  # above the base origin: on top of the trunk
+    HALF_EXTENTS_M = (0.05, 0.05, 0.03)
 
     def __init__(self, client: int, robot_body: int) -> None:
         self.client, self.robot = client, robot_body
-        visual = p.createVisualShape(p.GEOM_BOX, halfExtents=[0.05, 0.05, 0.03], rgbaColor=[0.9, 0.5, 0.1, 1],
+        visual = p.createVisualShape(p.GEOM_BOX, halfExtents=list(self.HALF_EXTENTS_M), rgbaColor=[0.9, 0.5, 0.1, 1],
                                      physicsClientId=client)
         self.body = p.createMultiBody(baseMass=1.0, baseCollisionShapeIndex=-1, baseVisualShapeIndex=visual,
                                       basePosition=[0, 0, 1], physicsClientId=client)
@@ -31,7 +32,11 @@ class Payload:
 
     def place(self, mass_kg: float, offset_xy_m: tuple[float, float]) -> None:
         """Set the mass and the offset on the trunk, and put the box there (after the robot's reset)."""
-        p.changeDynamics(self.body, -1, mass=max(mass_kg, 1e-4), physicsClientId=self.client)
+        mass_kg = max(mass_kg, 1e-4)
+        # A body without a collision shape gets zero inertia, which Bullet treats as infinite:
+        # the box could not turn, and through the fixed constraint neither could the trunk.
+        p.changeDynamics(self.body, -1, mass=mass_kg, localInertiaDiagonal=box_inertia(mass_kg, self.HALF_EXTENTS_M),
+                         physicsClientId=self.client)
         pivot = [offset_xy_m[0], offset_xy_m[1], self.HEIGHT_M]
         p.removeConstraint(self.constraint, physicsClientId=self.client)
         position, orientation = p.getBasePositionAndOrientation(self.robot, physicsClientId=self.client)
@@ -41,6 +46,12 @@ class Payload:
         self.constraint = p.createConstraint(self.robot, -1, self.body, -1, p.JOINT_FIXED, [0, 0, 0], pivot,
                                              [0, 0, 0], physicsClientId=self.client)
         p.changeConstraint(self.constraint, maxForce=1e5, physicsClientId=self.client)
+
+
+def box_inertia(mass_kg: float, half_extents_m: tuple[float, float, float]) -> list[float]:
+    """Principal moments of inertia (kg·m²) of a solid box: m/3 · (b² + c²) from half-extents."""
+    a, b, c = half_extents_m
+    return [mass_kg / 3.0 * (b * b + c * c), mass_kg / 3.0 * (a * a + c * c), mass_kg / 3.0 * (a * a + b * b)]
 
 
 class Push:

@@ -64,6 +64,35 @@ def test_imu_bias_drifts_with_the_configured_std_and_correlation_time():
     assert correlation == pytest.approx(math.exp(-1), abs=0.08)
 
 
+def _base_path(overrides, steps=300, seed=5):
+    """Base position and roll/pitch/yaw under seeded random actions until a fall or ``steps``."""
+    env = LocomotionEnv(load_config(["method=cpg_mod", *overrides]))
+    try:
+        env.reset(seed=seed)
+        rng, path = np.random.default_rng(0), []
+        for _ in range(steps):
+            _, _, terminated, _, _ = env.step(np.clip(rng.normal(0.0, 0.5, env.action_space.shape), -1, 1))
+            position, orientation = p.getBasePositionAndOrientation(env.robot.body, physicsClientId=env.client)
+            path.append([*position, *p.getEulerFromQuaternion(orientation)])
+            if terminated:
+                break
+        return np.array(path)
+    finally:
+        env.close()
+
+
+def test_an_empty_payload_box_leaves_the_trunk_free_to_turn():
+    # The box has no collision shape; without its own inertia Bullet held it (and, through the fixed
+    # constraint, the trunk) at zero roll, pitch and yaw. A 0.1 g box must not change the motion.
+    free = _base_path([])
+    boxed = _base_path(["env.randomize.payload_kg=[0,0]"])
+    turned = np.abs(free[:100, 3:]).max()
+    assert turned > 0.005  # random actions do turn the trunk within 0.2 s
+    assert np.abs(boxed[:100, 3:] - free[:100, 3:]).max() < 0.2 * turned  # held still, the difference would be all of it
+    loaded = _base_path(["env.randomize.payload_kg=[3,3]"])
+    assert np.abs(loaded[:100, 3:]).max() > 0.005  # a loaded trunk turns too
+
+
 def test_randomised_physics_is_drawn_in_range_applied_recorded_and_seeded():
     overrides = ["env.randomize.friction=[0.4,1.0]", "env.randomize.base_mass_scale=[0.8,1.2]",
                  "env.randomize.motor_strength_scale=[0.7,0.9]", "env.randomize.payload_kg=[1.0,3.0]"]
