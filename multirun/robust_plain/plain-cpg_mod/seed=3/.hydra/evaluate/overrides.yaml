@@ -1,6 +1,0 @@
-- perturb=target
-- experiment=robustness
-- run_dir='multirun/robust_plain/plain-cpg_mod/seed=3'
-- eval.episodes=20
-- eval.deterministic=False
-- eval.extra_policies=[]

@@ -1,4 +1,0 @@
-- seed=3
-- experiment=robust_plain
-- train.update_threads=1
-- train.progress_bar=False
