@@ -60,7 +60,7 @@ def run_evaluate(cfg: Config) -> dict[str, float]:
     from gaitlab.learn.evaluate import (
         evaluate, evaluation_policies, format_summary, load_run_config, perturbation_settings,
     )
-    from gaitlab.runs import RunPaths, read_meta, update_meta
+    from gaitlab.runs import RunPaths, provenance, read_meta, update_meta
 
     root = resolve_run_dir(cfg)
     run_cfg = dataclasses.replace(load_run_config(root), eval=cfg.eval, run_dir=str(root))
@@ -94,7 +94,8 @@ def run_evaluate(cfg: Config) -> dict[str, float]:
     main = merged.get(policies[0]) or next(iter(summaries.values()))
     if summary_file is not None:
         summary_file.parent.mkdir(parents=True, exist_ok=True)
-        summary_file.write_text(json.dumps({"run_dir": str(root), "tag": cfg.eval.tag,
+        made_by = {key: value for key, value in provenance().items() if key in ("git_commit", "git_dirty", "command")}
+        summary_file.write_text(json.dumps({"run_dir": str(root), "tag": cfg.eval.tag, **made_by,
                                             "settings": perturbation_settings(run_cfg),
                                             "evaluation": main, "evaluations": merged},
                                            indent=2, default=str) + "\n")

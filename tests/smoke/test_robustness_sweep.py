@@ -33,6 +33,7 @@ def test_robustness_sweep_keeps_each_setting_in_the_run_and_records_what_it_appl
     assert sorted(p.name for p in (run / "robustness").iterdir() if p.is_dir()) == ["friction_0.3", "latency_10ms"]
     friction = json.loads((run / "robustness" / "friction_0.3" / "evaluation.json").read_text())
     assert friction["settings"]["randomize"]["friction"] == [0.3, 0.3]
+    assert len(friction["git_commit"]) == 40 and "experiment=robustness" in friction["command"]  # what made it
     assert friction["settings"]["randomize"]["latency_steps"] is None
     latency = json.loads((run / "robustness" / "latency_10ms" / "evaluation.json").read_text())
     assert latency["settings"]["randomize"]["latency_steps"] == [5, 5]
