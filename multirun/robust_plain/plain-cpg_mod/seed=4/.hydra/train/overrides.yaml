@@ -1,0 +1,4 @@
+- seed=4
+- experiment=robust_plain
+- train.update_threads=1
+- train.progress_bar=False
