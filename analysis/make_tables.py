@@ -29,7 +29,7 @@ Sample efficiency (the thesis argues it but never tabulates it), per seed:
 
 ``algorithms.py`` compares algorithms (when a table and method has runs of two or more),
 ``gaits.py`` tabulates the gait of every evaluated CPG policy (speed, drift, CPG parameters and
-which sit on a bound) and ``falls.py`` says where failed slope trials end (``--fall-margin``);
+which sit on a bound), ``terrain_gaits.py`` how it differs between platforms and ramps, and ``falls.py`` says where failed slope trials end (``--fall-margin``);
 their notes say how.
 """
 
@@ -46,7 +46,7 @@ import pandas as pd
 if __package__ in (None, ""):  # run as a script: make `analysis` importable
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from analysis import ablation, algorithms, collect, falls, gaits, pairs, robustness  # noqa: E402
+from analysis import ablation, algorithms, collect, falls, gaits, pairs, robustness, terrain_gaits  # noqa: E402
 from analysis.collect import Group, TableSpec  # noqa: E402
 from analysis.formatting import (  # noqa: E402
     fmt, fmt_ci, fmt_int, fmt_range, fmt_success, markdown_table, provenance, seeds_text, several_algorithms,
@@ -430,6 +430,12 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
     if rows:
         markdown = gaits.gaits_markdown(rows)
         write(out, "gaits", markdown, rows)
+        sections.append(markdown)
+
+    rows = terrain_gaits.terrain_gait_rows([g for key, groups in grouped.items() if key != "table_3_2" for g in groups])
+    if rows:
+        markdown = terrain_gaits.terrain_gaits_markdown(rows)
+        write(out, "terrain_gaits", markdown, rows)
         sections.append(markdown)
 
     rows = falls.falls_rows([g for groups in grouped.values() for g in groups], fall_margin_m)

@@ -1,0 +1,104 @@
+"""Does the gait change with the terrain? Issue 11 asks it of Figure 4.7 (the thesis says the
+CPG parameters adapt at ramp transitions); issue 13 asks whether an energy term widens the gap.
+
+From the recorded trial of each evaluated CPG run on a path with ramps (``eval*/trace.csv``
+labels the terrain under the base at every step), after the start gait has settled
+(:func:`analysis.gaits.settled`): the mean of each filtered CPG parameter on platforms and on
+ramps, their difference as a share of the parameter's Table 3.5 range, and the forward speed
+on each. Runs whose settled trace spends less than ``MIN_TERRAIN_S`` on either terrain (every
+plain run) give no row.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Optional, Sequence
+
+import numpy as np
+import pandas as pd
+
+from analysis.collect import Group, Run, method_label
+from analysis.falls import FLAT, RAMP
+from analysis.formatting import fmt, markdown_table
+from analysis.gaits import CPG_METHODS, settled
+from gaitlab import cpg
+from gaitlab.runs import RunPaths
+
+MIN_TERRAIN_S = 0.5  # a terrain needs this much of the settled trace (a quarter-stride at 2 Hz is 0.125 s)
+
+
+def terrain_speed(steps: pd.DataFrame, kind: str) -> float:
+    """Forward speed [m/s] over the steps on ``kind``: the x advanced between consecutive steps
+    that are both on it, over the time between them (NaN when there are none)."""
+    labels = steps["terrain"].astype(str).to_numpy()
+    same = (labels[1:] == kind) & (labels[:-1] == kind)
+    dt = np.diff(steps["t_s"].to_numpy())[same]
+    dx = np.diff(steps["x_m"].to_numpy())[same]
+    return float(dx.sum() / dt.sum()) if dt.sum() > 0 else float("nan")
+
+
+def terrain_shift(steps: pd.DataFrame, low: np.ndarray, high: np.ndarray) -> Optional[dict[str, Any]]:
+    """Per-terrain means of the CPG parameters in ``steps`` and their shifts (ramp minus flat, as
+    a share of each parameter's range), or None when either terrain has under ``MIN_TERRAIN_S``."""
+    labels = steps["terrain"].astype(str)
+    dt_s = float(np.median(np.diff(steps["t_s"].to_numpy()))) if len(steps) > 1 else 0.0
+    seconds = {kind: float((labels == kind).sum()) * dt_s for kind in (FLAT, RAMP)}
+    if min(seconds.values()) < MIN_TERRAIN_S:
+        return None
+    row: dict[str, Any] = {"flat_s": seconds[FLAT], "ramp_s": seconds[RAMP],
+                           "speed_flat_mps": terrain_speed(steps, FLAT), "speed_ramp_mps": terrain_speed(steps, RAMP)}
+    shifts = {}
+    for name, lo, hi in zip(cpg.PARAM_NAMES, low, high):
+        flat, ramp = (float(steps.loc[labels == kind, name].mean()) for kind in (FLAT, RAMP))
+        row[f"{name}_flat"], row[f"{name}_ramp"] = flat, ramp
+        shifts[name] = (ramp - flat) / (hi - lo)
+        row[f"{name}_shift"] = shifts[name]
+    largest = max(shifts, key=lambda name: abs(shifts[name]))
+    row["largest_shift"] = largest
+    row["largest_shift_share"] = shifts[largest]
+    return row
+
+
+def terrain_gait_row(run: Run, table: str, label: str) -> Optional[dict[str, Any]]:
+    """One evaluation's flat-versus-ramp gait, or None (no CPG, no trace, or too little of a terrain)."""
+    if run.get("method.name") not in CPG_METHODS or not (RunPaths(run.root).eval_dir(run.evaluation) / "trace.csv").exists():
+        return None
+    low, high = cpg.param_bounds(tuple(run.get("cpg.freq_range", (1.5, 4.0))))
+    shift = terrain_shift(settled(run.trace()), low, high)
+    if shift is None:
+        return None
+    return {
+        "table": table, "label": label, "method": run.get("method.name"), "seed": run.seed,
+        "method_label": method_label(str(run.get("method.name")), run.algo),
+        "run_dir": str(run.root.relative_to(run.base)) if run.root.is_relative_to(run.base) else str(run.root),
+        "policy": run.policy, "model": run.model,
+        "energy_weight": float(run.get("reward.energy_weight", 0.0) or 0.0), **shift, "run": run.name,
+    }
+
+
+def terrain_gait_rows(groups: Sequence[Group]) -> list[dict[str, Any]]:
+    """One row per evaluation of every CPG run in ``groups`` whose recorded trial crosses both terrains."""
+    rows = []
+    for group in groups:
+        for run in group.runs:
+            row = terrain_gait_row(run, group.table, group.label)
+            if row is not None:
+                rows.append(row)
+    return rows
+
+
+def terrain_gaits_markdown(rows: Sequence[dict[str, Any]]) -> str:
+    """Markdown of the flat-versus-ramp table: each parameter as 'flat → ramp (shift %)'."""
+    headers = ["Run", "Method", "Policy", "Energy weight", "Flat / ramp [s]", "Speed flat → ramp [m/s]",
+               *cpg.PARAM_NAMES, "Largest shift"]
+    body = [[r["run_dir"], r["method_label"], f"{r['policy']}, {r['model']}", fmt(r["energy_weight"], 1),
+             f"{r['flat_s']:.1f} / {r['ramp_s']:.1f}", f"{fmt(r['speed_flat_mps'])} → {fmt(r['speed_ramp_mps'])}",
+             *(f"{fmt(r[f'{n}_flat'])} → {fmt(r[f'{n}_ramp'])} ({100 * r[f'{n}_shift']:+.0f} %)" for n in cpg.PARAM_NAMES),
+             f"{r['largest_shift']} {100 * r['largest_shift_share']:+.0f} %"] for r in rows]
+    note = (
+        "The recorded trial of each evaluation (its fastest success, else its longest trial) after the start "
+        f"gait has settled: the mean of each filtered CPG parameter on platforms → on ramps, and in brackets the "
+        "shift as a share of the parameter's Table 3.5 range. A gait that adapts to the ramps, as Figure 4.7 "
+        "suggests, shows shifts of several per cent; one trial per row, so read a shift of a per cent or two as "
+        f"noise. Runs that spend under {MIN_TERRAIN_S:g} s on either terrain (all plain runs) are left out."
+    )
+    return "### Gait on platforms and on ramps\n\n" + markdown_table(headers, body) + "\n\n" + note
