@@ -2,7 +2,7 @@
 run of the same method and seed, which has the same config without the studied term.
 
 ``experiment=energy_plain`` and ``robust_plain`` train Table 4.3's PPO+CPG+mod setup at seeds 3
-and 4, ``robust_slope`` Table 4.7's at seed 0; whether a run learns at all depends on the seed
+and 4, ``robust_slope`` and ``energy_slope`` Table 4.7's at seed 0; whether a run learns at all depends on the seed
 (RESULTS §2), so the term's effect is read seed by seed, per evaluation policy.
 """
 
@@ -16,7 +16,8 @@ from analysis.collect import Run
 from analysis.formatting import fmt, markdown_table
 
 # issue-13 preset -> the thesis-table experiment its runs are paired with
-PAIRED_WITH = {"energy_plain": "table_4_3", "robust_plain": "table_4_3", "robust_slope": "table_4_7"}
+PAIRED_WITH = {"energy_plain": "table_4_3", "robust_plain": "table_4_3", "robust_slope": "table_4_7",
+               "energy_slope": "table_4_7"}
 
 
 def _summary(run: Run) -> dict[str, float]:
@@ -85,7 +86,7 @@ def paired_markdown(rows: Sequence[dict[str, Any]]) -> str:
              f"{fmt(r['cost_of_transport_default'])} → {fmt(r['cost_of_transport_variant'])}",
              "N/A" if not math.isfinite(r["cost_of_transport_change"]) else f"{100 * r['cost_of_transport_change']:+.0f} %"]
             for r in rows]
-    note = ("Each issue-13 run (experiment=energy_plain, robust_plain, robust_slope) beside the thesis-table run of the "
+    note = ("Each issue-13 run (experiment=energy_plain, robust_plain, robust_slope, energy_slope) beside the thesis-table run of the "
             "same env, method, seed, evaluation policy and model, trained without the studied term; each side is that "
             "run's own nominal evaluation (as trained: a robust_* run under its training noise and randomisation). "
             "Goal time: mean over the trials that reached the goal; CoT: median cost of transport over trials that "

@@ -127,7 +127,8 @@ def test_ablation_round_2_trains_one_env_unless_the_row_changes_the_env_count(va
     assert train.n_envs == n_envs and (train.vec_env == "dummy") == (n_envs == 1)
 
 
-@pytest.mark.parametrize("experiment", ["table_4_3", "table_4_5", "table_4_7", "vision_ablation", "robust_slope"])
+@pytest.mark.parametrize("experiment", ["table_4_3", "table_4_5", "table_4_7", "vision_ablation", "robust_slope",
+                                        "energy_slope"])
 def test_the_thesis_table_presets_train_one_env_as_the_thesis_code_did(experiment):
     train = load_config([f"experiment={experiment}", "method=cpg_mod"]).train  # train.py: DummyVecEnv([one env])
     assert (train.n_envs, train.vec_env, train.n_workers) == (1, "dummy", 1)
@@ -154,7 +155,8 @@ def test_off_policy_learners_need_no_ppo_rollout_split_and_bad_values_name_their
 
 @pytest.mark.parametrize("experiment, env, noisy, energy", [("robust_plain", "plain", True, 0.0),
                                                             ("energy_plain", "plain", False, 5.0),
-                                                            ("robust_slope", "slope", True, 0.0)])
+                                                            ("robust_slope", "slope", True, 0.0),
+                                                            ("energy_slope", "slope", False, 5.0)])
 def test_issue_13_training_presets_change_only_what_they_study(experiment, env, noisy, energy):
     cfg = load_config([f"experiment={experiment}"])
     assert (cfg.env.name, cfg.method.name, cfg.experiment_name) == (env, "cpg_mod", experiment)
