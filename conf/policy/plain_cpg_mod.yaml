@@ -2,9 +2,10 @@
 # Shipped policy: plain PPO+CPG+mod, the committed run below (its best model by training reward).
 #   python -m gaitlab task=evaluate policy=plain_cpg_mod  # -> outputs/policies/plain_cpg_mod/
 #   python -m gaitlab task=video policy=plain_cpg_mod     # -> outputs/policies/plain_cpg_mod/trial1-stochastic.mp4
-# The best PPO+CPG+mod run so far: ablation round 1's seed 1 (text axes, 8 envs, 10^6 steps); its sampled
-# policy walks best, 10/20 trials reach 10 m (RESULTS.md §1). Table 4.3's seed 0 reached 4/50.
-run_dir: multirun/ablation_cpg/default/plain-cpg_mod/seed=1
+# The best PPO+CPG+mod run so far: Table 4.3's seed 3 (the thesis code's setup, one env, 3·10^6 steps).
+# Of 50 trials its sampled policy reaches 10 m in 48 (96 %), its expected one in 50, its deterministic
+# one in 41 (RESULTS.md §2; thesis: 78 %). It drifts: its sampled trials end 3.9 m to the right on average.
+run_dir: multirun/table_4_3/plain-cpg_mod/seed=3
 eval:
   deterministic: false
   extra_policies: [deterministic, expected]
