@@ -116,11 +116,11 @@ hydra:
     - experiment=robust_plain
     - train.update_threads=1
     - train.progress_bar=false
-    - seed=3
+    - seed=4
   job:
     name: gaitlab
     chdir: false
-    override_dirname: experiment=robust_plain,seed=3,train.progress_bar=false,train.update_threads=1
+    override_dirname: experiment=robust_plain,seed=4,train.progress_bar=false,train.update_threads=1
     id: ???
     num: ???
     config_name: config
@@ -169,7 +169,7 @@ hydra:
       hydra/output: default
   verbose: false
 task: train
-seed: 3
+seed: 4
 env:
   name: plain
   goal_m: 10.0

@@ -1,0 +1,7 @@
+- perturb=clean
+- experiment=robustness
+- run_dir='multirun/robust_plain/plain-cpg_mod/seed=4'
+- eval.episodes=20
+- eval.deterministic=False
+- eval.extra_policies=[]
+- eval.n_workers=1
