@@ -118,10 +118,12 @@ hydra:
     - eval.episodes=20
     - eval.deterministic=false
     - eval.extra_policies=[]
+    - eval.n_workers=1
+    - perturb=payload
   job:
     name: gaitlab
     chdir: false
-    override_dirname: eval.deterministic=false,eval.episodes=20,eval.extra_policies=[],experiment=robustness,run_dir='multirun/table_4_3/plain-cpg_mod/seed=4'
+    override_dirname: eval.deterministic=false,eval.episodes=20,eval.extra_policies=[],eval.n_workers=1,experiment=robustness,perturb=payload,run_dir='multirun/table_4_3/plain-cpg_mod/seed=4'
     id: ???
     num: ???
     config_name: config
@@ -148,7 +150,7 @@ hydra:
       provider: schema
     output_dir: ???
     choices:
-      perturb: null
+      perturb: payload
       policy: null
       experiment: robustness
       collect: default
@@ -366,7 +368,7 @@ eval:
   seed_base: 1000000
   time_limit_s: null
   ignore_corridor: false
-  n_workers: 2
+  n_workers: 1
   noise:
     imu_angle_std_rad: 0.0
     imu_rate_std_radps: 0.0
@@ -376,7 +378,9 @@ eval:
   randomize:
     friction: null
     base_mass_scale: null
-    payload_kg: null
+    payload_kg:
+    - 3.0
+    - 3.0
     payload_offset_m: 0.1
     motor_strength_scale: null
     position_gain: null
@@ -390,7 +394,7 @@ eval:
     - 6.0
     direction_deg: 90.0
   inherit_perturbations: false
-  tag: null
+  tag: payload_3kg
   out_dir: null
 rollout:
   time_limit_s: null

@@ -1,4 +1,4 @@
-- perturb=imu_noise_x2
+- perturb=target
 - experiment=robustness
 - run_dir='multirun/robust_plain/plain-cpg_mod/seed=3'
 - eval.episodes=20

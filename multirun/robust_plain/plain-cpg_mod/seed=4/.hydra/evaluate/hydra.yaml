@@ -113,7 +113,7 @@ hydra:
     hydra:
     - hydra.mode=MULTIRUN
     task:
-    - perturb=clean
+    - perturb=target
     - experiment=robustness
     - run_dir='multirun/robust_plain/plain-cpg_mod/seed=4'
     - eval.episodes=20
@@ -123,9 +123,9 @@ hydra:
   job:
     name: gaitlab
     chdir: false
-    override_dirname: eval.deterministic=False,eval.episodes=20,eval.extra_policies=[],eval.n_workers=1,experiment=robustness,perturb=clean,run_dir='multirun/robust_plain/plain-cpg_mod/seed=4'
-    id: '0'
-    num: 0
+    override_dirname: eval.deterministic=False,eval.episodes=20,eval.extra_policies=[],eval.n_workers=1,experiment=robustness,perturb=target,run_dir='multirun/robust_plain/plain-cpg_mod/seed=4'
+    id: '9'
+    num: 9
     config_name: config
     env_set: {}
     env_copy: []
@@ -150,7 +150,7 @@ hydra:
       provider: schema
     output_dir: /work/main/multirun/robust_plain/plain-cpg_mod/seed=4
     choices:
-      perturb: clean
+      perturb: target
       policy: null
       experiment: robustness
       collect: default

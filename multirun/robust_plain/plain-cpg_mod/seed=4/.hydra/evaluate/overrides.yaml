@@ -1,4 +1,4 @@
-- perturb=clean
+- perturb=target
 - experiment=robustness
 - run_dir='multirun/robust_plain/plain-cpg_mod/seed=4'
 - eval.episodes=20

@@ -197,19 +197,19 @@ eval:
   seed_base: 1000000
   time_limit_s: null
   ignore_corridor: false
-  n_workers: 2
+  n_workers: 1
   noise:
-    imu_angle_std_rad: 0.05
-    imu_rate_std_radps: 0.2
+    imu_angle_std_rad: 0.0
+    imu_rate_std_radps: 0.0
     joint_angle_std_rad: 0.0
     imu_bias_std_rad: 0.0
     imu_bias_tau_s: 5.0
   randomize:
-    friction:
-    - 0.4
-    - 1.0
+    friction: null
     base_mass_scale: null
-    payload_kg: null
+    payload_kg:
+    - 3.0
+    - 3.0
     payload_offset_m: 0.1
     motor_strength_scale: null
     position_gain: null
@@ -223,7 +223,7 @@ eval:
     - 6.0
     direction_deg: 90.0
   inherit_perturbations: false
-  tag: target
+  tag: payload_3kg
   out_dir: null
 rollout:
   time_limit_s: null

@@ -113,18 +113,19 @@ hydra:
     hydra:
     - hydra.mode=MULTIRUN
     task:
-    - perturb=target
+    - perturb=payload
     - experiment=robustness
     - run_dir='multirun/table_4_3/plain-cpg_mod/seed=4'
     - eval.episodes=20
     - eval.deterministic=False
     - eval.extra_policies=[]
+    - eval.n_workers=1
   job:
     name: gaitlab
     chdir: false
-    override_dirname: eval.deterministic=False,eval.episodes=20,eval.extra_policies=[],experiment=robustness,perturb=target,run_dir='multirun/table_4_3/plain-cpg_mod/seed=4'
-    id: '9'
-    num: 9
+    override_dirname: eval.deterministic=False,eval.episodes=20,eval.extra_policies=[],eval.n_workers=1,experiment=robustness,perturb=payload,run_dir='multirun/table_4_3/plain-cpg_mod/seed=4'
+    id: '0'
+    num: 0
     config_name: config
     env_set: {}
     env_copy: []
@@ -149,7 +150,7 @@ hydra:
       provider: schema
     output_dir: /work/main/multirun/table_4_3/plain-cpg_mod/seed=4
     choices:
-      perturb: target
+      perturb: payload
       policy: null
       experiment: robustness
       collect: default

@@ -1,6 +1,7 @@
-- perturb=target
+- perturb=payload
 - experiment=robustness
 - run_dir='multirun/table_4_3/plain-cpg_mod/seed=4'
 - eval.episodes=20
 - eval.deterministic=False
 - eval.extra_policies=[]
+- eval.n_workers=1
