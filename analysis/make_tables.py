@@ -410,7 +410,11 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
 
     rows = robustness.robustness_rows(loaded)
     if rows:
-        markdown = robustness.robustness_pivot_markdown(rows) + "\n\n" + robustness.robustness_markdown(rows)
+        by_seed = robustness.robustness_pivot_markdown(
+            robustness.robustness_rows(loaded, by_seed=True), title="Robustness seed by seed",
+            note="As above, one line per seed: whether a run learns at all depends on its seed (RESULTS.md §2), "
+                 "which pooled rates hide.")
+        markdown = "\n\n".join([robustness.robustness_pivot_markdown(rows), by_seed, robustness.robustness_markdown(rows)])
         write(out, "robustness", markdown, rows)
         sections.append(markdown)
 

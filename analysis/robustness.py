@@ -1,6 +1,7 @@
 """Robustness table (issue 13): success and final pose of each method and training setting under
 the perturbations of its robustness evaluations (``task=evaluate eval.tag=<name> eval.noise.* ...``,
-kept in ``<run>/robustness/<tag>/``), beside its nominal evaluation, pooled over seeds.
+kept in ``<run>/robustness/<tag>/``), beside its nominal evaluation, pooled over seeds and, since
+whether a run learns at all depends on its seed (RESULTS §2), seed by seed too.
 """
 
 from __future__ import annotations
@@ -43,8 +44,9 @@ def training_setting(run: Run) -> str:
     return describe({key: run.get(f"env.{key}") or {} for key in ("noise", "randomize", "push", "reward")})
 
 
-def robustness_rows(loaded: Sequence[Run]) -> list[dict[str, Any]]:
-    """One row per table, method, training setting, evaluation setting and policy."""
+def robustness_rows(loaded: Sequence[Run], by_seed: bool = False) -> list[dict[str, Any]]:
+    """One row per table, method, training setting, evaluation setting and policy (and seed, when
+    ``by_seed``)."""
     buckets: dict[tuple, list[pd.DataFrame]] = {}
     seeds: dict[tuple, set[int]] = {}
     for run in loaded:
@@ -66,12 +68,13 @@ def robustness_rows(loaded: Sequence[Run]) -> list[dict[str, Any]]:
             nominal.append((NOMINAL, "as trained", extra, runs.load_trials(run.root, extra)))
         table = collect.table_of(run) or "other"
         for tag, setting, policy, trials in nominal + evaluations:
-            key = (table, str(run.get("method.name")), training_setting(run), tag, setting, policy)
+            key = (table, str(run.get("method.name")), training_setting(run), tag, setting, policy,
+                   run.seed if by_seed else None)
             buckets.setdefault(key, []).append(trials)
             seeds.setdefault(key, set()).add(run.seed)
     rows = []
     for key in sorted(buckets, key=lambda k: (k[0], collect.METHODS.index(k[1]) if k[1] in collect.METHODS else 9,
-                                              k[2], k[3] != NOMINAL, k[3], k[5])):
+                                              k[2], k[6] or 0, k[3] != NOMINAL, k[3], k[5])):
         frames = buckets[key]
         final_x = [float(t["final_x_m"].mean()) for t in frames]
         successes = sum(int(t["reached_goal"].astype(bool).sum()) for t in frames)
@@ -109,9 +112,12 @@ def robustness_markdown(rows: list[dict[str, Any]]) -> str:
     return "\n\n".join(["### Robustness", "\n".join(lines), note])
 
 
-def robustness_pivot_markdown(rows: list[dict[str, Any]]) -> str:
-    """The robustness rows at a glance: one line per table, method, training setting and policy,
-    one column per evaluation (nominal first), each cell the pooled success rate and mean final pose."""
+def robustness_pivot_markdown(rows: list[dict[str, Any]], title: str = "Robustness at a glance",
+                              note: str = "Success rate (mean final pose, trials pooled over the seeds) of each training "
+                                          "setting and evaluation policy under each robustness evaluation; the last "
+                                          "table spells out each setting, with intervals.") -> str:
+    """The robustness rows at a glance: one line per table, method, training setting, policy and
+    seeds, one column per evaluation (nominal first), each cell the success rate and mean final pose."""
     columns = [NOMINAL] + sorted({r["evaluation"] for r in rows} - {NOMINAL})
     lines: dict[tuple, dict[str, str]] = {}
     for r in rows:
@@ -122,7 +128,5 @@ def robustness_pivot_markdown(rows: list[dict[str, Any]]) -> str:
     body = [list(key) + [cells.get(column, "—") for column in columns] for key, cells in lines.items()]
     table = "\n".join(["| " + " | ".join(headers) + " |", "|" + "---|" * len(headers)]
                       + ["| " + " | ".join(cells) + " |" for cells in body])
-    note = ("Success rate (mean final pose, trials pooled over the seeds) of each training setting and evaluation "
-            "policy under each robustness evaluation; the next table spells out each setting, with intervals.")
-    return "\n\n".join(["### Robustness at a glance", table, note])
+    return "\n\n".join([f"### {title}", table, note])
 

@@ -188,6 +188,17 @@ def test_robustness_table_sets_each_perturbation_beside_the_nominal_evaluation()
     assert set(cpg_mod["trained_with"]) == {"none"}
 
 
+def test_robustness_rows_by_seed_split_the_pooled_rows_without_losing_a_trial():
+    loaded = collect.load_runs([RUNS])
+    pooled = {(r["evaluation"], r["policy"]): r for r in robustness.robustness_rows(loaded) if r["method"] == "cpg_mod"}
+    per_seed = [r for r in robustness.robustness_rows(loaded, by_seed=True) if r["method"] == "cpg_mod"]
+    assert {r["seeds"] for r in per_seed} == {"0", "1"}
+    for key, row in pooled.items():
+        parts = [r for r in per_seed if (r["evaluation"], r["policy"]) == key]
+        assert len(parts) == 2 and sum(r["trials"] for r in parts) == row["trials"] == 6
+        assert sum(r["successes"] for r in parts) == row["successes"]
+
+
 def test_robustness_pivot_puts_each_evaluation_in_a_column_of_its_training_setting():
     base = {"table": "table_4_3", "method": "cpg_mod", "policy": "stochastic", "seeds": "3, 4", "trials": 40}
     rows = [{**base, "trained_with": "none", "evaluation": "nominal", "success_rate": 0.95, "mean_final_x_m": 9.62},
