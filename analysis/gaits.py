@@ -13,7 +13,7 @@ how soon the failed trials end (median duration).
 from __future__ import annotations
 
 import math
-from typing import Any, Optional, Sequence
+from typing import Any, Callable, Optional, Sequence
 
 import numpy as np
 import pandas as pd
@@ -78,15 +78,17 @@ def gait_row(run: Run, table: str, label: str) -> Optional[dict[str, Any]]:
     return row
 
 
+RowFn = Callable[[Run, str, str], Optional[dict[str, Any]]]
+
+
+def rows_for(groups: Sequence[Group], row_fn: RowFn) -> list[dict[str, Any]]:
+    """``row_fn(run, table, label)`` for every run of ``groups``, the runs it gives no row dropped."""
+    return [row for group in groups for run in group.runs if (row := row_fn(run, group.table, group.label)) is not None]
+
+
 def gait_rows(groups: Sequence[Group]) -> list[dict[str, Any]]:
     """One row per evaluation of every CPG run in ``groups`` (tables and ablations alike)."""
-    rows = []
-    for group in groups:
-        for run in group.runs:
-            row = gait_row(run, group.table, group.label)
-            if row is not None:
-                rows.append(row)
-    return rows
+    return rows_for(groups, gait_row)
 
 
 def gaits_markdown(rows: Sequence[dict[str, Any]]) -> str:

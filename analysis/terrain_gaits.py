@@ -19,7 +19,7 @@ import pandas as pd
 from analysis.collect import Group, Run, method_label
 from analysis.falls import FLAT, RAMP
 from analysis.formatting import fmt, markdown_table
-from analysis.gaits import CPG_METHODS, settled
+from analysis.gaits import CPG_METHODS, rows_for, settled
 from gaitlab import cpg
 from gaitlab.runs import RunPaths
 
@@ -77,13 +77,7 @@ def terrain_gait_row(run: Run, table: str, label: str) -> Optional[dict[str, Any
 
 def terrain_gait_rows(groups: Sequence[Group]) -> list[dict[str, Any]]:
     """One row per evaluation of every CPG run in ``groups`` whose recorded trial crosses both terrains."""
-    rows = []
-    for group in groups:
-        for run in group.runs:
-            row = terrain_gait_row(run, group.table, group.label)
-            if row is not None:
-                rows.append(row)
-    return rows
+    return rows_for(groups, terrain_gait_row)
 
 
 def terrain_gaits_markdown(rows: Sequence[dict[str, Any]]) -> str:
