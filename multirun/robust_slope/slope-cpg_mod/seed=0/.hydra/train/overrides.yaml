@@ -1,0 +1,4 @@
+- seed=0
+- experiment=robust_slope
+- train.update_threads=1
+- train.progress_bar=False
