@@ -1,0 +1,7 @@
+- perturb=target
+- experiment=robustness
+- run_dir='multirun/energy_plain/plain-cpg_mod/seed=3'
+- eval.episodes=20
+- eval.deterministic=False
+- eval.extra_policies=[]
+- eval.n_workers=1
