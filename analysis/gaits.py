@@ -48,9 +48,19 @@ def parameters_on_bounds(steps: pd.DataFrame, low: np.ndarray, high: np.ndarray)
     return found
 
 
+def has_cpg_trace(run: Run) -> bool:
+    """Whether ``run`` is a CPG run whose evaluation kept its recorded trial (trace.csv)."""
+    return run.get("method.name") in CPG_METHODS and (RunPaths(run.root).eval_dir(run.evaluation) / "trace.csv").exists()
+
+
+def run_dir_label(run: Run) -> str:
+    """The run directory relative to the root searched (absolute when outside it)."""
+    return str(run.root.relative_to(run.base)) if run.root.is_relative_to(run.base) else str(run.root)
+
+
 def gait_row(run: Run, table: str, label: str) -> Optional[dict[str, Any]]:
     """One evaluation's gait, or None for a method without a CPG or an evaluation without a trace."""
-    if run.get("method.name") not in CPG_METHODS or not (RunPaths(run.root).eval_dir(run.evaluation) / "trace.csv").exists():
+    if not has_cpg_trace(run):
         return None
     trace, trials = run.trace(), run.trials()
     steps = settled(trace)
@@ -61,7 +71,7 @@ def gait_row(run: Run, table: str, label: str) -> Optional[dict[str, Any]]:
     row: dict[str, Any] = {
         "table": table, "label": label, "method": run.get("method.name"), "seed": run.seed,
         "method_label": method_label(str(run.get("method.name")), run.algo),
-        "run_dir": str(run.root.relative_to(run.base)) if run.root.is_relative_to(run.base) else str(run.root),
+        "run_dir": run_dir_label(run),
         "policy": run.policy, "model": run.model, "trials": len(trials),
         "success_rate": float(trials["reached_goal"].astype(bool).mean()),
         "mean_abs_final_y_m": float(trials["final_y_m"].abs().mean()),

@@ -19,9 +19,8 @@ import pandas as pd
 from analysis.collect import Group, Run, method_label
 from analysis.falls import FLAT, RAMP
 from analysis.formatting import fmt, markdown_table
-from analysis.gaits import CPG_METHODS, rows_for, settled
+from analysis.gaits import has_cpg_trace, rows_for, run_dir_label, settled
 from gaitlab import cpg
-from gaitlab.runs import RunPaths
 
 MIN_TERRAIN_S = 0.5  # a terrain needs this much of the settled trace (a quarter-stride at 2 Hz is 0.125 s)
 
@@ -60,7 +59,7 @@ def terrain_shift(steps: pd.DataFrame, low: np.ndarray, high: np.ndarray) -> Opt
 
 def terrain_gait_row(run: Run, table: str, label: str) -> Optional[dict[str, Any]]:
     """One evaluation's flat-versus-ramp gait, or None (no CPG, no trace, or too little of a terrain)."""
-    if run.get("method.name") not in CPG_METHODS or not (RunPaths(run.root).eval_dir(run.evaluation) / "trace.csv").exists():
+    if not has_cpg_trace(run):
         return None
     low, high = cpg.param_bounds(tuple(run.get("cpg.freq_range", (1.5, 4.0))))
     shift = terrain_shift(settled(run.trace()), low, high)
@@ -69,7 +68,7 @@ def terrain_gait_row(run: Run, table: str, label: str) -> Optional[dict[str, Any
     return {
         "table": table, "label": label, "method": run.get("method.name"), "seed": run.seed,
         "method_label": method_label(str(run.get("method.name")), run.algo),
-        "run_dir": str(run.root.relative_to(run.base)) if run.root.is_relative_to(run.base) else str(run.root),
+        "run_dir": run_dir_label(run),
         "policy": run.policy, "model": run.model,
         "energy_weight": float(run.get("reward.energy_weight", 0.0) or 0.0), **shift, "run": run.name,
     }
