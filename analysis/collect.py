@@ -434,6 +434,18 @@ def first_reward_crossing(run: Run, threshold: float) -> Optional[int]:
     return int(hit.iloc[0]) if len(hit) else None
 
 
+def wall_clock_at(run: Run, timesteps: int) -> Optional[float]:
+    """Seconds since training started (``train/monitor.csv``'s ``t``, carried over resumes) at the
+    first training episode that ended at or after ``timesteps``, or None when none did."""
+    if not runs.RunPaths(run.root).monitor.exists():
+        return None
+    monitor = runs.load_monitor(run.root)
+    if monitor.empty:
+        return None
+    after = monitor.loc[monitor["timesteps"] >= timesteps, "t"]
+    return float(after.min()) if len(after) else None
+
+
 def first_success_episode(run: Run, threshold: float, window: int) -> Optional[pd.Series]:
     """The ``train/monitor.csv`` row of the first training episode at which the rolling rate of
     ``reached_goal`` over the last ``window`` episodes reaches ``threshold``, or None."""

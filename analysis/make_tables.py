@@ -424,7 +424,7 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
         write(out, "issue13_pairs", markdown, rows)
         sections.append(markdown)
 
-    rows = algorithms.algorithm_rows(evaluated, success, window)
+    rows = algorithms.algorithm_rows(evaluated, reward, success, window)
     if rows:
         markdown = algorithms.algorithms_markdown(rows)
         write(out, "algorithms", markdown, rows)

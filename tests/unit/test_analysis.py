@@ -253,12 +253,15 @@ def _write(path: Path, text: str) -> None:
     path.write_text(text.lstrip())
 
 
-def _sac_copy(source: str, target: Path, trials: str, monitor: str, timesteps: int, seconds: float) -> Path:
-    """A copy of a fixture run relabelled as SAC, with hand-written trials, training episodes and timing."""
+def _sac_copy(source: str, target: Path, trials: str, monitor: str, progress: str, timesteps: int,
+              seconds: float) -> Path:
+    """A copy of a fixture run relabelled as SAC, with hand-written trials, training episodes,
+    training-reward log and timing."""
     run = _copy_run(source, target)
     _edit_config(run, "algo.name", "sac")
     _write(run / "eval" / "trials.csv", trials)
     _write(run / "train" / "monitor.csv", monitor)
+    _write(run / "train" / "progress.csv", progress)
     meta = json.loads((run / "meta.json").read_text())
     meta.update(timesteps_done=timesteps, train_seconds=seconds)
     (run / "meta.json").write_text(json.dumps(meta))
@@ -267,6 +270,7 @@ def _sac_copy(source: str, target: Path, trials: str, monitor: str, timesteps: i
 
 TRIALS_HEADER = "trial,seed,final_x_m,final_y_m,reached_goal,goal_time_s,fell,duration_s,return,cost_of_transport\n"
 MONITOR_HEADER = "r,l,t,timesteps,x_m,reached_goal,fell\n"
+PROGRESS_HEADER = "rollout/ep_rew_mean,time/total_timesteps\n"
 
 
 @pytest.fixture
@@ -279,6 +283,7 @@ def ppo_and_sac(tmp_path: Path) -> Path:
                               "1,1000001,4.0,0.1,False,,True,8.0,1.0,0.9\n",
               MONITOR_HEADER + "1,100,10.0,1000,0.5,False,True\n1,100,20.0,2000,10.0,True,False\n"
                                "1,100,30.0,3000,10.0,True,False\n",
+              PROGRESS_HEADER + "-900.0,1000\n-130.0,2500\n-100.0,3000\n",
               timesteps=4000, seconds=40.0)
     _sac_copy("table_4_3/plain-cpg_mod/seed=1", tmp_path / "sac" / "seed=1",
               TRIALS_HEADER + "0,1000000,10.0,0.1,True,30.0,False,30.0,1.0,0.6\n"
@@ -286,6 +291,7 @@ def ppo_and_sac(tmp_path: Path) -> Path:
                               "2,1000002,4.0,-0.3,False,,True,8.0,1.0,\n",
               MONITOR_HEADER + "1,100,15.0,1000,0.5,False,True\n1,100,30.0,2000,0.5,False,True\n"
                                "1,100,45.0,3000,10.0,True,False\n1,100,60.0,4000,10.0,True,False\n",
+              PROGRESS_HEADER + "-500.0,1000\n-150.0,2000\n-145.0,4000\n",
               timesteps=6000, seconds=30.0)
     return tmp_path
 
@@ -311,7 +317,8 @@ def test_runs_of_two_algorithms_get_an_algorithm_column_and_rows_of_their_own(pp
 
 def test_algorithm_comparison_adds_training_cost_to_the_evaluation_numbers(ppo_and_sac):
     out = ppo_and_sac / "out"
-    make_tables.main([str(ppo_and_sac), "--out", str(out), "--success-threshold", "0.5", "--success-window", "2"])
+    make_tables.main([str(ppo_and_sac), "--out", str(out), "--reward-threshold", "-140", "--success-threshold", "0.5",
+                      "--success-window", "2"])
     rows = pd.read_csv(out / "algorithms.csv")
     assert list(rows["algo"]) == ["ppo", "sac"] and set(rows["env"]) == {"plain"}
     sac = rows[rows["algo"] == "sac"].iloc[0]
@@ -323,9 +330,14 @@ def test_algorithm_comparison_adds_training_cost_to_the_evaluation_numbers(ppo_a
     assert sac["success_per_seed"] == "2000;3000" and sac["success_seeds_reached"] == 2
     assert sac["success_timesteps"] == pytest.approx(2500) and sac["success_wall_clock_s"] == pytest.approx(32.5)
     assert sac["steps_per_s"] == pytest.approx((4000 / 40 + 6000 / 30) / 2)
+    # ep_rew_mean first reaches -140 at 2500 steps (seed 0; the episode ending there, at 3000, has t = 30 s);
+    # seed 1 peaks at -145 and never does
+    assert sac["reward_per_seed"] == "2500;never" and sac["reward_seeds_reached"] == 1
+    assert sac["reward_timesteps"] == pytest.approx(2500) and sac["reward_wall_clock_s"] == pytest.approx(30.0)
     markdown = (out / "algorithms.md").read_text()
     assert "| table_4_3 | plain | SAC+CPG+mod | SAC | deterministic, best model | 0, 1 | 5 | 60% (3/5)" in markdown
-    assert "| 2/2 | 2,500 | 32 | 150 |" in markdown  # 32.5 s rounds half to even
+    assert "| ep_rew_mean >= -140: seeds | timesteps | wall-clock [s] | First training success: seeds |" in markdown
+    assert "| 1/2 | 2,500 | 30 | 2/2 | 2,500 | 32 | 150 |" in markdown  # 32.5 s rounds half to even
 
 
 def test_only_ppo_runs_write_no_algorithm_table(tmp_path):
