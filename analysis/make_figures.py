@@ -37,6 +37,7 @@ from gaitlab import cpg  # noqa: E402  (pure numpy, no simulator: allowed in ana
 from gaitlab import runs  # noqa: E402
 
 METHOD_COLORS = {"direct": "tab:red", "cpg": "tab:blue", "cpg_mod": "tab:green"}
+ALGO_COLORS = {"ppo": "tab:green", "sac": "tab:purple", "td3": "tab:orange"}
 LEG_COLORS = {"FL": "tab:blue", "FR": "tab:orange", "BL": "tab:green", "BR": "tab:purple"}
 RAMP_GREY = "0.82"
 ENV_WORDS = {"table_4_3": "plain environment", "table_4_5": "slope environment",
@@ -69,8 +70,11 @@ def _color(group: Group) -> str:
     return METHOD_COLORS.get(group.key, "tab:gray")
 
 
-def _line_style(index: int) -> str:
-    return ("-", "--", ":", "-.")[index % 4]
+LINE_STYLES = ("-", "--", ":", "-.", (0, (5, 1, 1, 1, 1, 1)), (0, (1, 3)), (0, (8, 3)))
+
+
+def _line_style(index: int) -> str | tuple:
+    return LINE_STYLES[index % len(LINE_STYLES)]
 
 
 # ------------------------------------------------------------------------------------------
@@ -363,6 +367,69 @@ def motor_positions(groups: Sequence[Group], tables: Sequence[str], figure: str,
 
 
 # ------------------------------------------------------------------------------------------
+# Issue 14: training reward per algorithm, against timesteps and against wall-clock
+
+
+def _own_group(table: str, candidates: Sequence[Group]) -> Group:
+    """An algorithm's curve for a table and method: the table's own preset (a group not split off
+    by its config, or split off under the table's own sweep directory), then the most seeds."""
+    return max(candidates, key=lambda g: (g.tag == table or not (g.tag or g.split), len(g.runs)))
+
+
+def _rolling_reward_over_time(run: Run, window: int = 100) -> Optional[pd.DataFrame]:
+    """(wall-clock hours, mean reward of the last ``window`` training episodes) from train/monitor.csv,
+    whose t is seconds since training started, carried over resumes."""
+    if not runs.RunPaths(run.root).monitor.exists():
+        return None
+    monitor = runs.load_monitor(run.root).sort_values("t", kind="stable")
+    if monitor.empty:
+        return None
+    return pd.DataFrame({"hours": monitor["t"] / 3600.0,
+                         "reward": monitor["r"].rolling(window, min_periods=1).mean()})
+
+
+def algorithm_curves(groups: Sequence[Group], path: Path) -> Path:
+    """Every table and method trained with two or more algorithms: mean training reward over seeds
+    (band: min-max) against timesteps (top), and each seed's against training wall-clock (bottom)."""
+    panels: dict[tuple[str, str], dict[str, list[Group]]] = {}
+    for group in groups:
+        panels.setdefault((group.table, group.key), {}).setdefault(group.algo, []).append(group)
+    panels = {key: by_algo for key, by_algo in panels.items() if len(by_algo) > 1}
+    if not panels:
+        raise Skip("no table and method has runs of two algorithms; produce them with: "
+                   "python -m gaitlab --multirun experiment=offpolicy")
+    fig, axes = plt.subplots(2, len(panels), figsize=(6.6 * len(panels), 8.4), squeeze=False)
+    for column, ((table, method), by_algo) in enumerate(sorted(panels.items())):
+        steps_ax, clock_ax = axes[0, column], axes[1, column]
+        for algo in sorted(by_algo, key=lambda a: list(ALGO_COLORS).index(a) if a in ALGO_COLORS else 99):
+            group = _own_group(table, by_algo[algo])
+            color = ALGO_COLORS.get(algo, "tab:gray")
+            curves = collect.reward_curves_over_seeds(group.runs)
+            if curves is not None:
+                grid, stacked = curves
+                steps_ax.plot(grid, stacked.mean(axis=0), color=color, lw=1.8,
+                              label=f"{group.label} ({len(stacked)} seed{'s' if len(stacked) > 1 else ''})")
+                if len(stacked) > 1:
+                    steps_ax.fill_between(grid, stacked.min(axis=0), stacked.max(axis=0), color=color, alpha=0.2, lw=0)
+            for index, run in enumerate(group.runs):
+                clock = _rolling_reward_over_time(run)
+                if clock is not None:
+                    clock_ax.plot(clock["hours"], clock["reward"], color=color, lw=1.2, alpha=0.8,
+                                  label=group.label if index == 0 else None)
+        words = ENV_WORDS.get(table, table)
+        steps_ax.set_title(f"{collect.METHOD_LABELS.get(method, method)}, {words}", fontsize=10)
+        steps_ax.set_xlabel("timesteps")
+        steps_ax.xaxis.set_major_formatter(EngFormatter(sep=""))
+        steps_ax.set_ylabel("mean training episode reward")
+        steps_ax.legend(loc="upper left", fontsize=8, title="line: mean over seeds, band: min-max", title_fontsize=8)
+        clock_ax.set_xlabel("training wall-clock [h] (machine load differed between runs)")
+        clock_ax.set_ylabel("mean reward, last 100 episodes")
+        clock_ax.legend(loc="upper left", fontsize=8, title="one line per seed", title_fontsize=8)
+    fig.suptitle("Training reward per algorithm (issue 14)", fontsize=12)
+    return _save(fig, path)
+
+
+# ------------------------------------------------------------------------------------------
 # Driver
 
 @dataclass
@@ -391,6 +458,7 @@ FIGURES: dict[str, FigureFn] = {
     "fig_4_9": lambda d, p: reward_curves(d.trained, "table_4_7", "4.9", p),
     "fig_4_10": lambda d, p: final_position_histograms(d.evaluated, "table_4_7", "4.10", p),
     "fig_ablation": lambda d, p: ablation_curves(d.loaded, p),
+    "fig_algorithms": lambda d, p: algorithm_curves(d.trained, p),
 }
 
 

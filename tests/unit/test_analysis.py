@@ -54,6 +54,7 @@ def test_golden_tables_cover_every_table_and_both_evaluation_policies():
 def test_every_figure_is_drawn_from_the_fixture(tmp_path):
     made = make_figures.make_figures([RUNS], tmp_path)
     assert set(made) == set(make_figures.FIGURES)
+    assert made.pop("fig_algorithms") is None  # the fixture is PPO only (drawn from ppo_and_sac below)
     missing = [name for name, path in made.items() if path is None]
     assert not missing, f"figures skipped on the fixture: {missing}"
     for name, path in made.items():
@@ -338,6 +339,19 @@ def test_algorithm_comparison_adds_training_cost_to_the_evaluation_numbers(ppo_a
     assert "| table_4_3 | plain | SAC+CPG+mod | SAC | deterministic, best model | 0, 1 | 5 | 60% (3/5)" in markdown
     assert "| ep_rew_mean >= -140: seeds | timesteps | wall-clock [s] | First training success: seeds |" in markdown
     assert "| 1/2 | 2,500 | 30 | 2/2 | 2,500 | 32 | 150 |" in markdown  # 32.5 s rounds half to even
+
+
+def test_algorithm_figure_draws_each_algorithm_of_a_table_and_method(ppo_and_sac, tmp_path, capsys):
+    made = make_figures.make_figures([ppo_and_sac], tmp_path / "out", only=["fig_algorithms"])
+    assert made["fig_algorithms"].stat().st_size > 5000
+    groups = [g for g in collect.group_runs(collect.load_runs([ppo_and_sac]), training_only=True)["table_4_3"]]
+    assert sorted(g.algo for g in groups) == ["ppo", "sac"]
+    # the wall-clock panel's curve: the mean reward of the last 100 episodes against monitor t in hours
+    clock = make_figures._rolling_reward_over_time(next(g for g in groups if g.algo == "sac").runs[0])
+    assert clock["hours"].tolist() == pytest.approx([10 / 3600, 20 / 3600, 30 / 3600])
+    assert clock["reward"].tolist() == pytest.approx([1.0, 1.0, 1.0])
+    make_figures.make_figures([RUNS], tmp_path / "ppo_only", only=["fig_algorithms"])
+    assert "experiment=offpolicy" in capsys.readouterr().err
 
 
 def test_only_ppo_runs_write_no_algorithm_table(tmp_path):
