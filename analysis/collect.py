@@ -539,6 +539,14 @@ def vae_metrics(run: Run) -> dict[str, Any]:
     return json.loads(path.read_text()) if path.exists() else {}
 
 
+def vae_probe(run: Run) -> dict[str, Any]:
+    """The latent probe of a VAE run's encoder (``probe-<data dir>.json``, written by
+    ``task=probe vae.checkpoint=<run>/encoder.pt``; the first by name when there are several),
+    or {} when none was run."""
+    found = sorted(run.root.glob("probe-*.json"))
+    return json.loads(found[0].read_text()) if found else {}
+
+
 def thesis_rows_3_2(run: Run) -> list[int]:
     """Table 3.2 row numbers (1-7) this VAE run reproduces: by name, else by hyperparameters."""
     name = str(run.get("vae.name", ""))

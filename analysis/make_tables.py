@@ -200,6 +200,8 @@ def vae_row(group: Group) -> dict[str, Any]:
         epochs.append(int(losses["epoch"].max()))
     first = group.runs[0]
     rows = collect.thesis_rows_3_2(first)
+    probes = [probe for probe in map(collect.vae_probe, group.runs) if probe]
+    ahead = [probe["labels"]["ramp_ahead"] for probe in probes]
     low, high = collect.bootstrap_ci(lowest)
     p_low, p_high = collect.bootstrap_ci(per_image)
     return {
@@ -222,6 +224,10 @@ def vae_row(group: Group) -> dict[str, Any]:
         "val_loss_per_image_ci_low": p_low,
         "val_loss_per_image_ci_high": p_high,
         "best_epochs": ";".join(str(e) for e in best_epochs),
+        "probe_seeds": len(probes),
+        "probe_data_dirs": ";".join(sorted({Path(str(probe["data_dir"])).name for probe in probes})),
+        "probe_ramp_ahead_accuracy": collect.finite_mean([float(a["latent_accuracy"]) for a in ahead]),
+        "probe_ramp_ahead_majority": collect.finite_mean([float(a["majority_rate"]) for a in ahead]),
         **provenance(group),
     }
 
@@ -232,6 +238,9 @@ def vae_markdown(rows: list[dict[str, Any]]) -> str:
         "Row", "lr", "kld weight", "batch size", "output activation", "Seeds", "Epochs",
         "Lowest val. loss (thesis def.) [95% CI]", "Thesis", "Val. loss per image, Eq 3.1 [95% CI]", "Best epoch",
     ]
+    probed = any(r["probe_seeds"] for r in rows)
+    if probed:
+        headers.append("Latent probe: ramp 1 m ahead (majority class)")
     body = []
     for r in rows:
         thesis_rows = [int(x) for x in r["thesis_rows"].split(";") if x]
@@ -249,6 +258,15 @@ def vae_markdown(rows: list[dict[str, Any]]) -> str:
                    r["n_seeds"]),
             r["best_epochs"].replace(";", ", "),
         ])
+        if probed:
+            body[-1].append(f"{100 * r['probe_ramp_ahead_accuracy']:.1f} % ({100 * r['probe_ramp_ahead_majority']:.1f} %)"
+                            if r["probe_seeds"] else "not run")
+    probe_note = (
+        " Latent probe (issue 11): held-out accuracy of a logistic regression from the encoder's 16-d mu to "
+        "\"ramp 1 m ahead of the eye\" (`python -m gaitlab task=probe env=slope vae.checkpoint=<run>/encoder.pt "
+        "vae.data_dir=<images>`, the probe-<images>.json in the run directory), mean over the seeds probed, beside the "
+        "majority-class rate of those images."
+    ) if probed else ""
     return "\n\n".join([
         "### Table 3.2: VAE hyperparameters and their lowest validation loss",
         markdown_table(headers, body),
@@ -256,7 +274,7 @@ def vae_markdown(rows: list[dict[str, Any]]) -> str:
         "definition: squared error summed over a batch of batch_size validation images on [0, 1] pixels, plus "
         "kld weight x the batch-mean KL), averaged over seeds; per image: Eq 3.1 at the epoch of lowest "
         "val_loss_per_image. " + STATS_NOTE.split(". ")[0].replace("each seed's mean over its trials",
-                                                                    "each seed's value") + ".",
+                                                                    "each seed's value") + "." + probe_note,
     ])
 
 

@@ -67,8 +67,19 @@ def probe_accuracy(features: np.ndarray, target: np.ndarray, seed: int, test_fra
     return float(model.fit(x_train, y_train).score(x_test, y_test))
 
 
+def output_path(checkpoint: str, data_dir: str) -> Path:
+    """Where a probe's numbers go: ``probe-<data dir>.json`` beside the checkpoint when it sits in a
+    ``task=vae`` run directory (``losses.csv`` beside it; Table 3.2 reads them there), else
+    ``outputs/probe/<checkpoint>-<data dir>.json``."""
+    path = dataset.resolve(checkpoint)
+    name = Path(data_dir).name
+    if (path.parent / "losses.csv").exists():
+        return path.parent / f"probe-{name}.json"
+    return Path("outputs/probe") / f"{path.stem}-{name}.json"
+
+
 def run_probe(cfg: Config) -> dict[str, Any]:
-    """Probe every label; writes ``outputs/probe/<checkpoint>-<data dir>.json``; returns the numbers."""
+    """Probe every label, write the numbers to :func:`output_path` and return them."""
     rows = dataset.read_index(cfg.vae.data_dir)
     images = dataset.load_images(cfg.vae.data_dir)
     mu = encode_all(images, cfg.vae.checkpoint)
@@ -88,7 +99,7 @@ def run_probe(cfg: Config) -> dict[str, Any]:
             "latent_accuracy": round(probe_accuracy(mu, target, cfg.seed, 0.25), 4),
             "pixels_16x16_accuracy": round(probe_accuracy(pixels, target, cfg.seed, 0.25), 4),
         }
-    out = Path("outputs/probe") / f"{Path(cfg.vae.checkpoint).stem}-{Path(cfg.vae.data_dir).name}.json"
+    out = output_path(cfg.vae.checkpoint, cfg.vae.data_dir)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(result, indent=2) + "\n")
     result["written"] = str(out)

@@ -473,3 +473,32 @@ def test_seed_level_fisher_p_matches_the_hypergeometric_tail():
     rows = pd.read_csv(EXPECTED / "ablation_cpg.csv")
     assert rows.loc[rows["variant"] == "default", "reward_seeds_fisher_p_vs_default"].isna().all()
     assert (rows.loc[rows["variant"] == "mapping_affine", "reward_seeds_fisher_p_vs_default"] == 1.0).all()
+
+
+# ------------------------------------------------------------------------------------------
+# Table 3.2 with the latent probe (issue 11)
+
+
+def _probe_file(run: Path, accuracy: float, majority: float) -> None:
+    ahead = {"positive_fraction": majority, "majority_rate": majority, "latent_accuracy": accuracy,
+             "pixels_16x16_accuracy": 0.9}
+    (run / "probe-vae_probe_seed1.json").write_text(json.dumps(
+        {"checkpoint": str(run / "encoder.pt"), "data_dir": "data/vae_probe_seed1", "labels": {"ramp_ahead": ahead}}))
+
+
+def test_table_3_2_gains_the_latent_probe_of_the_rows_that_were_probed(tmp_path):
+    root = tmp_path / "runs"
+    shutil.copytree(RUNS / "table_3_2", root / "table_3_2")
+    _probe_file(root / "table_3_2" / "table_3_2_row3" / "seed=0", 0.90, 0.594)
+    _probe_file(root / "table_3_2" / "table_3_2_row3" / "seed=1", 0.80, 0.594)
+    make_tables.main([str(root), "--out", str(tmp_path / "out"), *FIXTURE_ARGS])
+    rows = pd.read_csv(tmp_path / "out" / "table_3_2.csv").set_index("row")
+    assert rows.loc["table_3_2_row3", "probe_seeds"] == 2
+    assert rows.loc["table_3_2_row3", "probe_ramp_ahead_accuracy"] == pytest.approx(0.85)  # mean over seeds
+    assert rows.loc["table_3_2_row3", "probe_data_dirs"] == "vae_probe_seed1"
+    assert rows.loc["table_3_2_row4", "probe_seeds"] == 0
+    markdown = (tmp_path / "out" / "table_3_2.md").read_text()
+    assert "| Best epoch | Latent probe: ramp 1 m ahead (majority class) |" in markdown
+    assert "| 85.0 % (59.4 %) |" in markdown and "| not run |" in markdown
+    # without any probe the column is left out (the golden table above)
+    assert "Latent probe" not in (EXPECTED / "table_3_2.md").read_text()

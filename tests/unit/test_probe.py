@@ -1,0 +1,40 @@
+"""task=probe (issue 11, deliverable 1): the terrain labels, the probe's accuracy and where it writes."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from gaitlab.vision import probe
+
+
+def _row(under: str, ahead: str, next_change_m: float) -> dict[str, str]:
+    return {"kind_under": under, "kind_ahead": ahead, "next_change_m": str(next_change_m)}
+
+
+def test_labels_read_the_index_as_the_issue_defines_them():
+    rows = [_row("platform", "ramp", 0.4), _row("ramp", "ramp", 2.5), _row("ramp", "platform", 1.0)]
+    labels = probe.labels(rows)
+    assert labels["ramp_ahead"].tolist() == [True, True, False]
+    assert labels["ramp_under"].tolist() == [False, True, True]
+    assert labels["change_within_1m"].tolist() == [True, False, False]  # strictly within 1 m
+
+
+def test_probe_reads_a_label_the_features_carry_and_not_one_they_do_not():
+    rng = np.random.default_rng(0)
+    target = rng.random(400) < 0.6
+    carried = np.column_stack([target + rng.normal(0, 0.1, 400), rng.normal(size=(400, 15))])
+    assert probe.probe_accuracy(carried, target, seed=0, test_fraction=0.25) == 1.0
+    noise = rng.normal(size=(400, 16))
+    # 100 held-out images: an uninformative probe lands near the 60 % majority rate, far below 1
+    assert probe.probe_accuracy(noise, target, seed=0, test_fraction=0.25) < 0.75
+
+
+def test_probe_of_a_vae_run_is_written_into_the_run_directory(tmp_path):
+    run = tmp_path / "table_3_2_row1" / "seed=0"
+    run.mkdir(parents=True)
+    (run / "losses.csv").write_text("epoch\n1\n")
+    assert probe.output_path(str(run / "encoder.pt"), "data/vae_probe_seed1") == run / "probe-vae_probe_seed1.json"
+    # a checkpoint outside a run directory: outputs/probe/, named by checkpoint and images
+    loose = probe.output_path(str(tmp_path / "my_encoder.pt"), "data/vae_probe_seed1")
+    assert loose == Path("outputs/probe/my_encoder-vae_probe_seed1.json")
