@@ -69,11 +69,11 @@ def probe_accuracy(features: np.ndarray, target: np.ndarray, seed: int, test_fra
 
 def output_path(checkpoint: str, data_dir: str) -> Path:
     """Where a probe's numbers go: ``probe-<data dir>.json`` beside the checkpoint when it sits in a
-    ``task=vae`` run directory (``losses.csv`` beside it; Table 3.2 reads them there), else
-    ``outputs/probe/<checkpoint>-<data dir>.json``."""
+    finished ``task=vae`` run directory (``losses.csv`` and ``done`` beside it; Table 3.2 reads them
+    there), else ``outputs/probe/<checkpoint>-<data dir>.json`` (the shipped ``models/vae/`` among them)."""
     path = dataset.resolve(checkpoint)
     name = Path(data_dir).name
-    if (path.parent / "losses.csv").exists():
+    if (path.parent / "losses.csv").exists() and (path.parent / "done").exists():
         return path.parent / f"probe-{name}.json"
     return Path("outputs/probe") / f"{path.stem}-{name}.json"
 

@@ -34,7 +34,11 @@ def test_probe_of_a_vae_run_is_written_into_the_run_directory(tmp_path):
     run = tmp_path / "table_3_2_row1" / "seed=0"
     run.mkdir(parents=True)
     (run / "losses.csv").write_text("epoch\n1\n")
+    (run / "done").write_text("")
     assert probe.output_path(str(run / "encoder.pt"), "data/vae_probe_seed1") == run / "probe-vae_probe_seed1.json"
-    # a checkpoint outside a run directory: outputs/probe/, named by checkpoint and images
+    # a checkpoint outside a finished run directory (the shipped models/vae/ keeps a losses.csv but is
+    # no run): outputs/probe/, named by checkpoint and images
     loose = probe.output_path(str(tmp_path / "my_encoder.pt"), "data/vae_probe_seed1")
     assert loose == Path("outputs/probe/my_encoder-vae_probe_seed1.json")
+    shipped = probe.output_path("models/vae/encoder.pt", "data/vae_probe_seed1")
+    assert shipped == Path("outputs/probe/encoder-vae_probe_seed1.json")
