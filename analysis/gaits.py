@@ -53,6 +53,11 @@ def has_cpg_trace(run: Run) -> bool:
     return run.get("method.name") in CPG_METHODS and (RunPaths(run.root).eval_dir(run.evaluation) / "trace.csv").exists()
 
 
+def cpg_bounds(run: Run) -> tuple[np.ndarray, np.ndarray]:
+    """(low, high) of the CPG parameters the run's policy could command (its freq/duty ranges)."""
+    return cpg.param_bounds(tuple(run.get("cpg.freq_range", (1.5, 4.0))), tuple(run.get("cpg.duty_range", (0.5, 0.95))))
+
+
 def run_dir_label(run: Run) -> str:
     """The run directory relative to the root searched (absolute when outside it)."""
     return str(run.root.relative_to(run.base)) if run.root.is_relative_to(run.base) else str(run.root)
@@ -64,7 +69,7 @@ def gait_row(run: Run, table: str, label: str) -> Optional[dict[str, Any]]:
         return None
     trace, trials = run.trace(), run.trials()
     steps = settled(trace)
-    low, high = cpg.param_bounds(tuple(run.get("cpg.freq_range", (1.5, 4.0))))
+    low, high = cpg_bounds(run)
     span_s = float(steps["t_s"].iloc[-1] - steps["t_s"].iloc[0])
     speed = float(steps["x_m"].iloc[-1] - steps["x_m"].iloc[0]) / span_s if span_s > 0 else math.nan
     failed = trials[~trials["reached_goal"].astype(bool)]

@@ -19,7 +19,7 @@ import pandas as pd
 from analysis.collect import Group, Run, method_label
 from analysis.falls import FLAT, RAMP
 from analysis.formatting import fmt, markdown_table
-from analysis.gaits import has_cpg_trace, rows_for, run_dir_label, settled
+from analysis.gaits import cpg_bounds, has_cpg_trace, rows_for, run_dir_label, settled
 from gaitlab import cpg
 
 MIN_TERRAIN_S = 0.5  # a terrain needs this much of the settled trace (a quarter-stride at 2 Hz is 0.125 s)
@@ -61,7 +61,7 @@ def terrain_gait_row(run: Run, table: str, label: str) -> Optional[dict[str, Any
     """One evaluation's flat-versus-ramp gait, or None (no CPG, no trace, or too little of a terrain)."""
     if not has_cpg_trace(run):
         return None
-    low, high = cpg.param_bounds(tuple(run.get("cpg.freq_range", (1.5, 4.0))))
+    low, high = cpg_bounds(run)
     shift = terrain_shift(settled(run.trace()), low, high)
     if shift is None:
         return None

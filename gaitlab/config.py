@@ -99,8 +99,14 @@ class TerrainConfig:
     path_width_m: float = 2.0
     path_length_m: float = 16.0
     thickness_m: float = 0.1
+    # by_kind: ramps blue-grey, platforms light grey; uniform: one grey for every piece, as
+    # the thesis code's path (its VAE never saw a colour cue). Retrain the VAE on images of
+    # the same coloring (task=collect, task=vae) before training with vision on it.
+    coloring: str = "by_kind"
 
     def __post_init__(self) -> None:
+        _require(self.coloring in ("by_kind", "uniform"), "env.terrain.coloring",
+                 f"choose by_kind or uniform, got {self.coloring!r}")
         if self.lateral_friction is not None:
             _require(self.lateral_friction > 0, "env.terrain.lateral_friction", "must be > 0 or null")
         _require(self.start_pad_m > 0, "env.terrain.start_pad_m", "must be positive")
@@ -355,6 +361,9 @@ class CPGConfig:
 
     gamma: float = 10.0
     freq_range: list[float] = field(default_factory=lambda: [1.5, 4.0])
+    # The duty factor's action range: Table 3.5's [0.5, 0.95]; the thesis code's slope PPO+CPG
+    # env (environments/cpg_slope.py) used [0.05, 0.95], and its slope gaits walked at d ~ 0.3.
+    duty_range: list[float] = field(default_factory=lambda: [0.5, 0.95])
     # FL, BR, FR, BL. Default: the thesis code's order (each leg lags the previous by 90 deg,
     # DESIGN §4.7); [0, pi/2, pi, 3pi/2] is gaitlab's first (leading) order.
     phase_offsets_rad: list[float] = field(default_factory=lambda: list(CODE_PHASE_OFFSETS_RAD))
@@ -370,6 +379,9 @@ class CPGConfig:
     def __post_init__(self) -> None:
         _require(self.gamma > 0, "cpg.gamma", f"must be positive (thesis: 10.0), got {self.gamma}")
         _check_range("cpg.freq_range", self.freq_range, low=0.0)
+        _check_range("cpg.duty_range", self.duty_range, low=0.0)
+        _require(0.0 < self.duty_range[0] and self.duty_range[1] < 1.0, "cpg.duty_range",
+                 f"duty factors must lie in (0, 1) (Table 3.5: [0.5, 0.95]), got {self.duty_range}")
         _require(len(self.phase_offsets_rad) == 4, "cpg.phase_offsets_rad", "expected 4 offsets (FL, BR, FR, BL)")
         if self.init_ranges is not None:
             _require(len(self.init_ranges) == 7, "cpg.init_ranges", "expected 7 [low, high] pairs (f, A_h, A_st, A_sw, d, o_h, o_k)")

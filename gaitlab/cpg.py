@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from typing import Any
+from typing import Any, Optional
 
 import numpy as np
 
@@ -38,12 +38,22 @@ _D_INDEX = PARAM_NAMES.index("d")
 _TABLE_3_5 = ((0.0, 1.0), (0.0, 0.5), (0.0, 1.0), (0.5, 0.95), (0.0, 0.4), (0.3, 0.7))
 
 
-def param_bounds(freq_range: Sequence[float] = (1.5, 4.0)) -> tuple[np.ndarray, np.ndarray]:
-    """Return (low, high) float64 arrays (7,) of Table 3.5's ranges; f in Hz, angles in rad."""
+def param_bounds(
+    freq_range: Sequence[float] = (1.5, 4.0), duty_range: Optional[Sequence[float]] = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """Return (low, high) float64 arrays (7,) of Table 3.5's ranges; f in Hz, angles in rad.
+
+    ``duty_range`` replaces Table 3.5's d range [0.5, 0.95] (the thesis code's slope PPO+CPG
+    env used [0.05, 0.95]).
+    """
     if len(freq_range) != 2 or not 0.0 <= float(freq_range[0]) <= float(freq_range[1]):
         raise ValueError(f"freq_range must be (low, high) with 0 <= low <= high, got {freq_range!r}")
     low = np.array([float(freq_range[0])] + [lo for lo, _ in _TABLE_3_5], dtype=np.float64)
     high = np.array([float(freq_range[1])] + [hi for _, hi in _TABLE_3_5], dtype=np.float64)
+    if duty_range is not None:
+        if len(duty_range) != 2 or not 0.0 < float(duty_range[0]) <= float(duty_range[1]) < 1.0:
+            raise ValueError(f"duty_range must be (low, high) with 0 < low <= high < 1, got {duty_range!r}")
+        low[_D_INDEX], high[_D_INDEX] = float(duty_range[0]), float(duty_range[1])
     return low, high
 
 
@@ -135,9 +145,13 @@ def filter_params(current: Any, target: Any, gamma: float, dt_s: float) -> np.nd
     return cur + (gamma * dt_s) * (np.asarray(target, dtype=np.float64) - cur)
 
 
-def random_params(rng: np.random.Generator, freq_range: Sequence[float] = (1.5, 4.0)) -> np.ndarray:
+def random_params(
+    rng: np.random.Generator,
+    freq_range: Sequence[float] = (1.5, 4.0),
+    duty_range: Optional[Sequence[float]] = None,
+) -> np.ndarray:
     """Return a float64 array (7,) drawn uniformly within Table 3.5's ranges (f in Hz, rad)."""
-    low, high = param_bounds(freq_range)
+    low, high = param_bounds(freq_range, duty_range)
     return rng.uniform(low, high)
 
 

@@ -38,7 +38,7 @@ LATENT_BOUND = 10.0
 def cpg_init_bounds(cfg: Config) -> tuple[np.ndarray, np.ndarray]:
     """(low, high) of the start-of-episode CPG parameters: ``cpg.init_ranges``, else Table 3.5."""
     if cfg.cpg.init_ranges is None:
-        return cpg.param_bounds(tuple(cfg.cpg.freq_range))
+        return cpg.param_bounds(tuple(cfg.cpg.freq_range), tuple(cfg.cpg.duty_range))
     ranges = np.array(cfg.cpg.init_ranges, dtype=np.float64)
     return ranges[:, 0].copy(), ranges[:, 1].copy()
 
@@ -75,6 +75,9 @@ class LocomotionEnv(gym.Env):
         self._world_rates = env_cfg.angular_rate_frame == "world"  # decided once, read every step
         self._init_low, self._init_high = cpg_init_bounds(cfg)
         cpg_low, cpg_high = CPG_OBS_LOW.copy(), CPG_OBS_HIGH.copy()
+        duty_index = cpg.PARAM_NAMES.index("d")  # a wider cpg.duty_range widens Table 3.4's d range
+        cpg_low[duty_index] = min(cpg_low[duty_index], cfg.cpg.duty_range[0])
+        cpg_high[duty_index] = max(cpg_high[duty_index], cfg.cpg.duty_range[1])
         if not self.clip_observations:  # the declared Box must hold every start gait
             cpg_low[:7] = np.minimum(cpg_low[:7], self._init_low)
             cpg_high[:7] = np.maximum(cpg_high[:7], self._init_high)

@@ -47,6 +47,9 @@ FLAT_RGBA = (0.80, 0.80, 0.80, 1.0)
 """Light grey: start pad and platforms."""
 RAMP_RGBA = (0.33, 0.41, 0.55, 1.0)
 """Blue-grey: ramp slabs and the boxes under them."""
+UNIFORM_RGBA = (0.5, 0.5, 0.5, 1.0)
+"""``coloring: uniform``: every path piece one grey, as the thesis code's ramp URDFs (utils/urdf)."""
+COLORINGS = ("by_kind", "uniform")
 
 _HEIGHT_BUCKET_M = 0.25
 """Box heights are rounded up to multiples of this so their shapes can be reused."""
@@ -319,7 +322,18 @@ def build_plain(client_id: int, cfg: Any) -> list[int]:
     return [_load_ground(client_id, cfg)]
 
 
-def _flat_box(client_id: int, seg: Segment, width_m: float, thickness_m: float, out: list[int]) -> None:
+def path_colors(coloring: str) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """(flat, ramp) RGBA of the path pieces: ``by_kind`` tells ramps from platforms, ``uniform`` does not."""
+    if coloring == "by_kind":
+        return FLAT_RGBA, RAMP_RGBA
+    if coloring == "uniform":
+        return UNIFORM_RGBA, UNIFORM_RGBA
+    raise ValueError(f"unknown terrain coloring {coloring!r}; choose one of {COLORINGS}")
+
+
+def _flat_box(
+    client_id: int, seg: Segment, width_m: float, thickness_m: float, rgba: Sequence[float], out: list[int]
+) -> None:
     top = seg.start_z_m
     height = _round_up(max(top, 0.0) + thickness_m, _HEIGHT_BUCKET_M)
     lift = _GROUND_VISUAL_LIFT_M if abs(top) < 1e-6 else 0.0
@@ -328,7 +342,7 @@ def _flat_box(client_id: int, seg: Segment, width_m: float, thickness_m: float, 
         (seg.length_m / 2, width_m / 2, height / 2),
         (seg.start_x_m + seg.length_m / 2, 0.0, top - height / 2),
         (0.0, 0.0, 0.0, 1.0),
-        FLAT_RGBA,
+        rgba,
         out,
         lift,
     )
@@ -340,6 +354,7 @@ def _ramp_boxes(
     previous: Segment | None,
     width_m: float,
     thickness_m: float,
+    rgba: Sequence[float],
     out: list[int],
 ) -> None:
     theta = math.radians(seg.pitch_deg)
@@ -363,7 +378,7 @@ def _ramp_boxes(
     top_z = seg.end_z_m - (slab_len / 2) * sin_t
     centre = (top_x + (thickness_m / 2) * sin_t, 0.0, top_z - (thickness_m / 2) * cos_t)
     orientation = p.getQuaternionFromEuler([0.0, -theta, 0.0])  # uphill: negative about +y
-    _static_box(client_id, (slab_len / 2, width_m / 2, thickness_m / 2), centre, orientation, RAMP_RGBA, out)
+    _static_box(client_id, (slab_len / 2, width_m / 2, thickness_m / 2), centre, orientation, rgba, out)
     support_top = min(seg.start_z_m, seg.end_z_m)
     if support_top > 1e-6:
         height = _round_up(support_top + thickness_m, _HEIGHT_BUCKET_M)
@@ -372,7 +387,7 @@ def _ramp_boxes(
             (seg.length_m / 2, width_m / 2, height / 2),
             (seg.start_x_m + seg.length_m / 2, 0.0, support_top - height / 2),
             (0.0, 0.0, 0.0, 1.0),
-            RAMP_RGBA,
+            rgba,
             out,
         )
 
@@ -380,13 +395,14 @@ def _ramp_boxes(
 def _build_path(client_id: int, segments: Sequence[Segment], cfg: Any, bodies: list[int]) -> None:
     width_m = float(cfg.path_width_m)
     thickness_m = float(cfg.thickness_m)
+    flat_rgba, ramp_rgba = path_colors(str(getattr(cfg, "coloring", "by_kind")))
     previous = None
     for seg in segments:
         first_new = len(bodies)
         if seg.kind == FLAT:
-            _flat_box(client_id, seg, width_m, thickness_m, bodies)
+            _flat_box(client_id, seg, width_m, thickness_m, flat_rgba, bodies)
         else:
-            _ramp_boxes(client_id, seg, previous, width_m, thickness_m, bodies)
+            _ramp_boxes(client_id, seg, previous, width_m, thickness_m, ramp_rgba, bodies)
         for body in bodies[first_new:]:
             _set_friction(client_id, body, cfg)
         previous = seg
@@ -396,7 +412,7 @@ def build_slope(client_id: int, segments: Sequence[Segment], cfg: Any) -> list[i
     """Build the ground plane (z = 0) and one static box per segment (two per raised ramp).
 
     Returns all body ids, ground plane first; pass them to :func:`remove_bodies` before the
-    next build. ``cfg`` needs ``path_width_m``, ``thickness_m`` and ``lateral_friction``.
+    next build. ``cfg`` needs ``path_width_m``, ``thickness_m`` and ``lateral_friction`` (``coloring`` optional).
     """
     if not float(cfg.path_width_m) > 0 or not float(cfg.thickness_m) > 0:
         raise ValueError("path_width_m and thickness_m must be positive")

@@ -52,6 +52,16 @@ def test_clip_mapping_zero_action_commands_the_low_corner():
     assert np.allclose(model.target_params(np.zeros(7)), [1.5, 0, 0, 0, 0.5, 0, 0.3])
 
 
+def test_duty_range_widens_the_d_action_as_the_code_slope_cpg_env_did():
+    # environments/cpg_slope.py's Box: d in [0.05, 0.95]; an untrained policy commands d = 0.05
+    model = make_action_model(MethodConfig(name="cpg"), CPGConfig(duty_range=[0.05, 0.95]), DT)
+    assert np.allclose(model.low, [0, 0, 0, 0, 0.05, 0, 0.3])
+    assert np.allclose(model.target_params(np.zeros(7)), [1.5, 0, 0, 0, 0.05, 0, 0.3])
+    assert model.target_params(np.full(7, 0.3))[4] == pytest.approx(0.3)
+    with pytest.raises(Exception, match=r"cpg\.duty_range"):
+        CPGConfig(duty_range=[0.0, 0.95])
+
+
 def test_clip_mapping_bounds_map_to_the_ranges_and_outside_values_clip():
     model = make_action_model(MethodConfig(name="cpg"), CPGConfig(freq_range=[1.5, 4.0]), DT)
     assert np.allclose(model.target_params(np.ones(7)), [4.0, 1.0, 0.5, 1.0, 0.95, 0.4, 0.7])

@@ -71,6 +71,17 @@ def test_param_bounds_match_table_3_5_and_freq_range_is_configurable():
         param_bounds((4.0, 1.5))
 
 
+def test_duty_range_replaces_only_table_3_5s_duty_bounds():
+    low, high = param_bounds((1.5, 4.0), (0.05, 0.95))
+    np.testing.assert_array_equal(low, [1.5, 0.0, 0.0, 0.0, 0.05, 0.0, 0.3])
+    np.testing.assert_array_equal(high, PARAM_HIGH)
+    draws = np.array([random_params(np.random.default_rng(s), duty_range=(0.05, 0.3)) for s in range(200)])
+    assert draws[:, 4].min() >= 0.05 and draws[:, 4].max() <= 0.3
+    for bad in ((0.0, 0.9), (0.6, 0.5), (0.5, 1.0)):
+        with pytest.raises(ValueError, match="duty_range"):
+            param_bounds((1.5, 4.0), bad)
+
+
 def test_module_bounds_are_read_only():
     with pytest.raises(ValueError):
         PARAM_LOW[0] = 0.0

@@ -51,6 +51,16 @@ def test_spaces_follow_table_4_1_without_vision(make_env, env_name, method):
         assert np.allclose(env.action_space.high[:7], [1, 1, 0.5, 1, 0.95, 0.4, 0.7])
 
 
+def test_duty_range_reaches_the_action_box_and_the_clipped_observation(make_env):
+    env = make_env("slope", "cpg", "cpg.duty_range=[0.05,0.95]", "env.clip_observations=true")
+    assert env.action_space.low[4] == pytest.approx(0.05)
+    assert env.observation_space.low[12 + 4] == pytest.approx(0.05)  # d's Table 3.4 range widened
+    env.reset(seed=0)
+    for _ in range(300):  # the policy holds d at its new low bound: the filtered d follows it
+        obs, *_ = env.step(np.array([0.3, 0.1, 0.05, 0.3, 0.05, 0.0, 0.6], dtype=np.float32))
+    assert obs[12 + 4] < 0.1 and env.observation_space.contains(obs)
+
+
 def test_registered_ids_build_envs_by_method():
     env = gym.make("gaitlab/Slope-v0", method="cpg_mod")
     try:

@@ -304,6 +304,22 @@ def test_flat_and_ramp_bodies_have_distinct_colours_seen_by_camera(client):
     terrain.remove_bodies(client, ids)
 
 
+def test_uniform_coloring_gives_every_path_piece_the_code_grey(client):
+    cfg = _cfg(coloring="uniform")
+    ids = terrain.build_slope(client, terrain.slope_path(np.random.default_rng(0), cfg), cfg)
+    colours = [p.getVisualShapeData(b, physicsClientId=client)[0][7] for b in ids[1:]]
+    assert len(colours) > 4
+    np.testing.assert_allclose(colours, [terrain.UNIFORM_RGBA] * len(colours), atol=1e-3)
+    terrain.remove_bodies(client, ids)
+
+
+def test_unknown_coloring_names_the_key_and_the_choices():
+    with pytest.raises(Exception, match=r"env\.terrain\.coloring.*by_kind or uniform"):
+        TerrainConfig(coloring="checkered")
+    with pytest.raises(ValueError, match="by_kind"):
+        terrain.path_colors("checkered")
+
+
 def test_remove_bodies_leaves_only_other_bodies(client):
     cfg = _cfg()
     shape = p.createCollisionShape(p.GEOM_SPHERE, radius=0.1, physicsClientId=client)
