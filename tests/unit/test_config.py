@@ -105,6 +105,26 @@ def test_every_ablation_row_composes_and_names_itself(variant):
     assert cfg.env.name == "plain" and cfg.train.total_timesteps == 1_000_000
 
 
+@pytest.mark.parametrize("variant, method, ppo, changed", [
+    ("code_env_slope", "cpg_mod", "slope_small", {}),
+    ("code_86pct_run", "cpg_mod", "slope_86pct_run", {}),
+    ("duty_code", "cpg", "slope_small", {"duty": [0.05, 0.95]}),
+    ("penalty_distance", "cpg_mod", "slope_small", {"penalty": "distance"}),
+])
+def test_slope_ablation_rows_are_the_thesis_codes_slope_env_plus_one_switch(variant, method, ppo, changed):
+    cfg = load_config(["experiment=ablation_slope", f"ablation={variant}", f"method={method}"])
+    assert (cfg.variant, cfg.experiment_name, cfg.env.name, cfg.ppo.name) == (variant, "ablation_slope", "slope", ppo)
+    assert cfg.env.vision and cfg.train.total_timesteps == 5_000_000 and cfg.train.n_envs == 1
+    # utils/ramp.py: 2 or 3 m; environments/*_slope.py: stand start, abduction uncommanded; world rates; gym done
+    assert cfg.env.terrain.segment_lengths_m == [2.0, 3.0] and cfg.env.start_pose == "stand"
+    assert cfg.sim.hold_abduction is False and cfg.env.angular_rate_frame == "world" and cfg.env.time_limit_terminal
+    assert cfg.cpg.duty_range == changed.get("duty", [0.5, 0.95])
+    assert cfg.env.reward.penalty == changed.get("penalty", "time")
+    if ppo == "slope_86pct_run":  # results/modulating_slopeEnv/even_bigger_updates_max4freq/config.json
+        assert (cfg.ppo.n_steps, cfg.ppo.batch_size, cfg.ppo.learning_rate) == (65536, 8192, 2e-4)
+        assert cfg.ppo.actor_arch == [200, 100] == cfg.ppo.critic_arch
+
+
 def test_the_code_env_mod_row_is_the_thesis_codes_plain_cpg_mod_env():
     cfg = load_config(["experiment=ablation_cpg", "ablation=code_env_mod", "method=cpg_mod"])
     assert cfg.env.corridor_half_width_m == 0.5 and cfg.env.start_pose == "stand"  # laikago_mod_plain.is_done / reset
