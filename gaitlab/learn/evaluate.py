@@ -191,14 +191,22 @@ class TrialRunner:
 
 
 _RUNNER: Optional[TrialRunner] = None
+_INIT_ERROR: Optional[BaseException] = None
 
 
 def _worker_init(cfg: Config, root: Path, model_choice: str, policy: str) -> None:
-    global _RUNNER
-    _RUNNER = TrialRunner(cfg, root, model_choice, policy)
+    # An exception escaping a Pool initializer kills the worker and the Pool starts another, for
+    # ever; kept here, it is raised by the first trial and reaches the parent instead.
+    global _RUNNER, _INIT_ERROR
+    try:
+        _RUNNER = TrialRunner(cfg, root, model_choice, policy)
+    except Exception as error:  # noqa: BLE001 - re-raised in _worker_trial
+        _INIT_ERROR = error
 
 
 def _worker_trial(trial: int):
+    if _INIT_ERROR is not None:
+        raise _INIT_ERROR
     assert _RUNNER is not None
     return _RUNNER(trial)
 

@@ -32,3 +32,23 @@ def test_main_policy_comes_first_and_extras_do_not_repeat_it():
     assert evaluation_policies(load_config([])) == ["deterministic", "stochastic", "expected"]
     cfg = load_config(["eval.deterministic=false", "eval.extra_policies=[stochastic,expected,expected]"])
     assert evaluation_policies(cfg) == ["stochastic", "expected"]
+
+
+
+def test_a_worker_that_cannot_load_the_run_fails_the_evaluation_instead_of_respawning(tmp_path):
+    # multiprocessing.Pool restarts a worker whose initializer raised, for ever; the error must
+    # reach the parent (here: a run directory with no trained policy in it). A subprocess, so a
+    # regression fails on the timeout instead of hanging the test session.
+    import subprocess
+    import sys
+
+    (tmp_path / "config.yaml").write_text("seed: 0\n")
+    script = (
+        "import sys; from pathlib import Path; from gaitlab.config import load_config; "
+        "from gaitlab.learn.evaluate import run_trials; "
+        "cfg = load_config(['env=plain', 'method=cpg', 'eval.episodes=2', 'eval.n_workers=2']); "
+        "run_trials(cfg, Path(sys.argv[1]), 'final', 'deterministic')"
+    )
+    done = subprocess.run([sys.executable, "-c", script, str(tmp_path)], capture_output=True, text=True, timeout=120)
+    assert done.returncode != 0
+    assert "ConfigError" in done.stderr and "has not finished training" in done.stderr
