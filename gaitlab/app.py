@@ -54,6 +54,16 @@ def run_train(cfg: Config) -> dict[str, float]:
     return summary
 
 
+def _mark_evaluated(root: Path) -> None:
+    """A run whose training finished but whose own evaluation did not (a crash, a kill) is
+    complete once ``task=evaluate`` has given it every policy: mark it done for analysis."""
+    from gaitlab.runs import mark_done, update_meta
+
+    update_meta(root, status="finished")
+    mark_done(root)
+    log.info(f"{root}: training and evaluation complete, marked done")
+
+
 def run_evaluate(cfg: Config) -> dict[str, float]:
     """Evaluate an existing run with this command's ``eval.*`` settings: the policies it lacks
     (all of them with ``overwrite=true``), into the run directory or ``eval.out_dir``."""
@@ -82,7 +92,11 @@ def run_evaluate(cfg: Config) -> dict[str, float]:
             f"{policies[0]} one, or keep it and list {policies[0]} in eval.extra_policies"
         )
     done = [p for i, p in enumerate(policies) if (paths.eval_dir(None if i == 0 else p) / "trials.csv").exists()]
+    unfinished = out_root is None and recorded.get("status") == "trained"  # trained, evaluation cut short
     if done and not cfg.overwrite:
+        if len(done) == len(policies) and unfinished:
+            _mark_evaluated(root)
+            return recorded.get("evaluation") or {}
         if len(done) == len(policies):
             raise ConfigError(
                 f"run_dir: {paths.root} already has the evaluations {', '.join(done)}; add overwrite=true to replace "
@@ -101,6 +115,8 @@ def run_evaluate(cfg: Config) -> dict[str, float]:
                                            indent=2, default=str) + "\n")
     else:
         update_meta(root, evaluation=main, evaluations=merged)
+        if unfinished and all(p in merged for p in policies):
+            _mark_evaluated(root)
     for one in summaries.values():
         log.info(f"{run_cfg.env.name}-{run_cfg.method.name} seed={run_cfg.seed}: {format_summary(one)}")
     if out_root is not None:

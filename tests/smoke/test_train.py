@@ -161,6 +161,31 @@ def test_evaluate_task_reevaluates_a_finished_run(tmp_path):
     assert len(pd.read_csv(root / "eval" / "trials.csv")) == 3 and (root / "model.zip").exists()
 
 
+def test_evaluate_task_completes_a_run_whose_own_evaluation_failed(tmp_path):
+    root = tmp_path / "run"
+    gaitlab(*TINY, f"run_dir={root}")
+    paths = RunPaths(root)
+    for name in ("eval", "eval_stochastic"):  # as if the evaluation after training had crashed
+        for file in (root / name).iterdir():
+            file.unlink()
+    paths.done.unlink()
+    meta = json.loads(paths.meta.read_text())
+    meta.update(status="trained")
+    meta.pop("evaluations"), meta.pop("evaluation")
+    paths.meta.write_text(json.dumps(meta))
+    result = gaitlab("task=evaluate", f"run_dir={root}", "eval.episodes=2", "eval.time_limit_s=0.5",
+                     "eval.extra_policies=[stochastic]")
+    assert "marked done" in result.stdout and paths.done.is_file()
+    assert_run_contract(root, 512)
+    assert set(json.loads(paths.meta.read_text())["evaluations"]) == {"deterministic", "stochastic"}
+    paths.done.unlink()  # evaluations all there, the marker lost: task=evaluate only marks it
+    meta = json.loads(paths.meta.read_text())
+    paths.meta.write_text(json.dumps({**meta, "status": "trained"}))
+    before = paths.trials.read_bytes()
+    result = gaitlab("task=evaluate", f"run_dir={root}", "eval.episodes=2", "eval.extra_policies=[stochastic]")
+    assert "marked done" in result.stdout and paths.done.is_file() and paths.trials.read_bytes() == before
+
+
 def test_parallel_evaluation_gives_the_trials_of_a_serial_one(tmp_path):
     root = tmp_path / "run"
     gaitlab(*TINY, "method=cpg_mod", f"run_dir={root}")
