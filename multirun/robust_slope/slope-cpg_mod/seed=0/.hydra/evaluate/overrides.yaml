@@ -1,0 +1,3 @@
+- task=evaluate
+- run_dir='multirun/robust_slope/slope-cpg_mod/seed=0'
+- eval.n_workers=1
