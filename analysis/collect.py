@@ -357,8 +357,11 @@ def split_by_config(table: str, key: str, members: Sequence[Run], algo: str = "p
     by_sweep = len(set(zip(sweeps, policies))) == len(sweeps)
     groups = []
     for bucket, sweep in zip(buckets.values(), sweeps):
-        split = ", ".join(f"{k}={_format_value(bucket[0].flat.get(k))}" for k in differing)
-        tag = sweep if by_sweep and len(split) > SHORT_LABEL_CHARS else ""
+        # the evaluation policy has its own column: it splits rows but does not name them
+        split = ", ".join(f"{k}={_format_value(bucket[0].flat.get(k))}" for k in differing if k != "eval.policy")
+        # a row from another experiment's sweep (robust_slope in Table 4.7) says so even when alone
+        foreign = not split and sweep != table and sweep in {run.get("experiment_name") for run in bucket}
+        tag = sweep if (by_sweep and len(split) > SHORT_LABEL_CHARS) or foreign else ""
         groups.append(Group(table, key, _unique_seeds(table, key, bucket), split, algo, tag))
     return sorted(groups, key=lambda g: g.split)
 

@@ -46,7 +46,7 @@ def test_golden_tables_cover_every_table_and_both_evaluation_policies():
     cpg = plain[plain["method"] == "cpg"]
     # plain-cpg-stochastic: config.yaml says deterministic, meta.json's re-evaluation does not
     assert sorted(cpg["policy"]) == ["deterministic", "stochastic"]
-    assert set(cpg["split"]) == {"eval.policy=deterministic", "eval.policy=stochastic"}
+    assert cpg["split"].isna().all() and set(cpg["label"]) == {"PPO+CPG"}  # the policy column tells them apart
     assert (plain["n_seeds"] == 2).all()
     assert plain["thesis_success_rate"].tolist() == [0.0, 0.98, 0.98, 0.78]
 
