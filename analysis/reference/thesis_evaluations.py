@@ -1,5 +1,6 @@
 """What the thesis's own 50-trial evaluations say: summaries of the ``performance/*.npy`` files
-the author committed (IgnacioDassori/Quadruped, d6d5d8d), matched against Tables 4.3, 4.5, 4.7.
+the author committed (IgnacioDassori/Quadruped, 965162e: d6d5d8d's files and the run outputs
+committed two minutes later), matched against Tables 4.3, 4.5, 4.7.
 
 Each evaluation left two arrays: ``<run>_last_pos.npy`` (the forward position at the end of
 each trial, capped at the 10 m goal) and ``<run>_finish_time.npy`` (for each trial that reached
@@ -7,7 +8,7 @@ the goal, the control steps it took). The 50-trial script itself is not publishe
 are what it wrote. A table row is matched when the file reproduces its mean final pose, mean
 goal time (steps x 2 ms) and success rate to the printed precision.
 
-    git -C <mirror> archive d6d5d8d performance | tar -x -C /tmp/thesis_perf
+    git -C <mirror> archive 965162e performance | tar -x -C /tmp/thesis_perf
     python analysis/reference/thesis_evaluations.py --code-dir /tmp/thesis_perf \\
         --out analysis/reference/thesis_evaluations.csv
 """
