@@ -116,7 +116,7 @@ hydra:
     task:
     - experiment=offpolicy
     - algo=td3
-    - seed=0
+    - seed=1
     - train.n_workers=1
     - train.update_threads=1
     - train.progress_bar=false
@@ -124,7 +124,7 @@ hydra:
   job:
     name: gaitlab
     chdir: false
-    override_dirname: algo=td3,eval.n_workers=1,experiment=offpolicy,seed=0,train.n_workers=1,train.progress_bar=false,train.update_threads=1
+    override_dirname: algo=td3,eval.n_workers=1,experiment=offpolicy,seed=1,train.n_workers=1,train.progress_bar=false,train.update_threads=1
     id: ???
     num: ???
     config_name: config
@@ -171,7 +171,7 @@ hydra:
       hydra/output: default
   verbose: false
 task: train
-seed: 0
+seed: 1
 env:
   name: plain
   goal_m: 10.0
@@ -202,6 +202,7 @@ env:
     path_width_m: 2.0
     path_length_m: 16.0
     thickness_m: 0.1
+    coloring: by_kind
   reward:
     progress_weight: 10.0
     angular_weights:
@@ -259,6 +260,9 @@ cpg:
   freq_range:
   - 1.5
   - 4.0
+  duty_range:
+  - 0.5
+  - 0.95
   phase_offsets_rad:
   - 0.0
   - 4.71238898038469
