@@ -1,0 +1,5 @@
+- seed=0
+- experiment=ablation_slope
+- ablation=code_86pct_run
+- train.update_threads=1
+- train.progress_bar=False
