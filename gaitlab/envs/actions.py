@@ -48,11 +48,16 @@ def clip_box(action: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarra
     return np.minimum(np.maximum(action, low), high)
 
 
+def cpg_param_bounds(cpg_cfg: CPGConfig) -> tuple[np.ndarray, np.ndarray]:
+    """(low, high) of the CPG parameters the config allows: Table 3.5 with its freq and duty ranges."""
+    return cpg.param_bounds(tuple(cpg_cfg.freq_range), tuple(cpg_cfg.duty_range))
+
+
 def cpg_action_box(cpg_cfg: CPGConfig, mapping: str) -> tuple[np.ndarray, np.ndarray]:
     """(low, high) of the 7 CPG-parameter actions under ``mapping`` (clip | affine)."""
     if mapping == "affine":
         return np.full(7, UNIT_LOW), np.full(7, UNIT_HIGH)
-    low, high = cpg.param_bounds(tuple(cpg_cfg.freq_range), tuple(cpg_cfg.duty_range))
+    low, high = cpg_param_bounds(cpg_cfg)
     low[0], high[0] = 0.0, 1.0  # the frequency entry is a fraction of freq_range
     return low, high
 
@@ -113,7 +118,7 @@ class CPGActions(ActionModel):
     action_dim = 7
 
     def __init__(self, cpg_cfg: CPGConfig, method: MethodConfig, dt_s: float) -> None:
-        self.param_low, self.param_high = cpg.param_bounds(tuple(cpg_cfg.freq_range), tuple(cpg_cfg.duty_range))
+        self.param_low, self.param_high = cpg_param_bounds(cpg_cfg)
         self.mapping = method.action_mapping
         self.param_action_low, self.param_action_high = cpg_action_box(cpg_cfg, self.mapping)
         self.low, self.high = self.param_action_low, self.param_action_high

@@ -18,7 +18,7 @@ from gymnasium import spaces
 
 from gaitlab import cpg
 from gaitlab.config import Config, ConfigError
-from gaitlab.envs.actions import make_action_model
+from gaitlab.envs.actions import cpg_param_bounds, make_action_model
 from gaitlab.envs.noise import ActuationDelay, SensorNoise, draw_randomization
 from gaitlab.envs.rewards import step_reward
 from gaitlab.sim import disturbances, terrain, world
@@ -38,7 +38,7 @@ LATENT_BOUND = 10.0
 def cpg_init_bounds(cfg: Config) -> tuple[np.ndarray, np.ndarray]:
     """(low, high) of the start-of-episode CPG parameters: ``cpg.init_ranges``, else Table 3.5."""
     if cfg.cpg.init_ranges is None:
-        return cpg.param_bounds(tuple(cfg.cpg.freq_range), tuple(cfg.cpg.duty_range))
+        return cpg_param_bounds(cfg.cpg)
     ranges = np.array(cfg.cpg.init_ranges, dtype=np.float64)
     return ranges[:, 0].copy(), ranges[:, 1].copy()
 
