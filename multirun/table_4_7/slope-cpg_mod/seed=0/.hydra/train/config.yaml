@@ -30,6 +30,7 @@ env:
     path_width_m: 2.0
     path_length_m: 16.0
     thickness_m: 0.1
+    coloring: by_kind
   reward:
     progress_weight: 10.0
     angular_weights:
@@ -87,6 +88,9 @@ cpg:
   freq_range:
   - 1.5
   - 4.0
+  duty_range:
+  - 0.5
+  - 0.95
   phase_offsets_rad:
   - 0.0
   - 4.71238898038469

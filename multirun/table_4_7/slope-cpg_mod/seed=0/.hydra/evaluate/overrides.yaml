@@ -1,0 +1,7 @@
+- perturb=friction_low
+- experiment=robustness
+- run_dir='multirun/table_4_7/slope-cpg_mod/seed=0'
+- eval.episodes=20
+- eval.deterministic=False
+- eval.extra_policies=[]
+- eval.n_workers=1
