@@ -203,15 +203,15 @@ eval:
   ignore_corridor: false
   n_workers: 1
   noise:
-    imu_angle_std_rad: 0.0
-    imu_rate_std_radps: 0.0
+    imu_angle_std_rad: 0.05
+    imu_rate_std_radps: 0.2
     joint_angle_std_rad: 0.0
     imu_bias_std_rad: 0.0
     imu_bias_tau_s: 5.0
   randomize:
     friction:
-    - 0.3
-    - 0.3
+    - 0.4
+    - 1.0
     base_mass_scale: null
     payload_kg: null
     payload_offset_m: 0.1
@@ -227,7 +227,7 @@ eval:
     - 6.0
     direction_deg: 90.0
   inherit_perturbations: false
-  tag: friction_0.3
+  tag: target
   out_dir: null
 rollout:
   time_limit_s: null

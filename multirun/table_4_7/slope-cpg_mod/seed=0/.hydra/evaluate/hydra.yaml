@@ -113,7 +113,7 @@ hydra:
     hydra:
     - hydra.mode=MULTIRUN
     task:
-    - perturb=friction_low
+    - perturb=target
     - experiment=robustness
     - run_dir='multirun/table_4_7/slope-cpg_mod/seed=0'
     - eval.episodes=20
@@ -123,9 +123,9 @@ hydra:
   job:
     name: gaitlab
     chdir: false
-    override_dirname: eval.deterministic=False,eval.episodes=20,eval.extra_policies=[],eval.n_workers=1,experiment=robustness,perturb=friction_low,run_dir='multirun/table_4_7/slope-cpg_mod/seed=0'
-    id: '4'
-    num: 4
+    override_dirname: eval.deterministic=False,eval.episodes=20,eval.extra_policies=[],eval.n_workers=1,experiment=robustness,perturb=target,run_dir='multirun/table_4_7/slope-cpg_mod/seed=0'
+    id: '9'
+    num: 9
     config_name: config
     env_set: {}
     env_copy: []
@@ -150,7 +150,7 @@ hydra:
       provider: schema
     output_dir: /work/main/multirun/table_4_7/slope-cpg_mod/seed=0
     choices:
-      perturb: friction_low
+      perturb: target
       policy: null
       experiment: robustness
       collect: default

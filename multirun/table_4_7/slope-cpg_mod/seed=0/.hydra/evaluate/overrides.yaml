@@ -1,4 +1,4 @@
-- perturb=friction_low
+- perturb=target
 - experiment=robustness
 - run_dir='multirun/table_4_7/slope-cpg_mod/seed=0'
 - eval.episodes=20
