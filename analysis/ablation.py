@@ -19,6 +19,9 @@ from analysis.collect import Run
 from gaitlab import runs
 
 REFERENCE_VARIANT = "default"
+# Sweeps whose default row is another experiment's runs, not repeated in the sweep
+# (conf/experiment/ablation_slope.yaml: Table 4.7's own runs are its baseline).
+BASELINE_EXPERIMENTS = {"ablation_slope": "table_4_7"}
 
 
 @dataclass
@@ -168,17 +171,40 @@ def ablation_markdown(experiment: str, rows: list[dict[str, Any]]) -> str:
             f"that reached it; Fisher p: two-sided exact test of that seed count against the default variant's (seeds "
             f"as the unit). Mean final pose: mean over seeds of each seed's mean over its trials (95 % percentile "
             f"bootstrap over seeds); success pools the trials (95 % Wilson). Lateral drift: mean |final_y_m|.")
+    if experiment in BASELINE_EXPERIMENTS:
+        note += (f" The default rows are {BASELINE_EXPERIMENTS[experiment]}'s own runs (this sweep does not repeat "
+                 f"them); each row's differences are against them.")
     return "\n\n".join([f"### Ablation: {experiment}", "\n".join(lines), note])
+
+
+def baseline_groups(experiment: str, groups: Sequence[AblationGroup], loaded: Sequence[Run]) -> list[AblationGroup]:
+    """The default rows of a sweep whose baseline lives in another experiment (BASELINE_EXPERIMENTS):
+    that experiment's runs of each (method, policy, model) the sweep has, on the sweep's env."""
+    baseline = BASELINE_EXPERIMENTS.get(experiment)
+    if baseline is None or any(g.variant == REFERENCE_VARIANT for g in groups):
+        return []
+    envs = {run.get("env.name") for g in groups for run in g.runs}
+    wanted = {(g.method, g.policy, g.model) for g in groups}
+    buckets: dict[tuple[str, str, str], dict[int, Run]] = {}
+    for run in loaded:
+        key = (str(run.get("method.name")), run.policy, run.model)
+        if (run.task == "train" and run.get("experiment_name") == baseline and run.get("env.name") in envs
+                and key in wanted):
+            buckets.setdefault(key, {})[run.seed] = run
+    order = {m: i for i, m in enumerate(collect.METHODS)}
+    return [AblationGroup(experiment, REFERENCE_VARIANT, *key, runs=[seeds[s] for s in sorted(seeds)])
+            for key, seeds in sorted(buckets.items(), key=lambda kv: (order.get(kv[0][0], 9), kv[0][1:]))]
 
 
 def build_ablation_tables(loaded: Sequence[Run], reward_threshold: float) -> list[tuple[str, str, list[dict[str, Any]]]]:
     """(experiment, markdown, rows) for every ablation sweep among ``loaded``."""
     tables = []
     for experiment, groups in ablation_groups(loaded).items():
+        groups = [*baseline_groups(experiment, groups, loaded), *groups]
         references = {(g.method, g.policy, g.model): g for g in groups if g.variant == REFERENCE_VARIANT}
         rows = [ablation_row(g, references.get((g.method, g.policy, g.model)), reward_threshold) for g in groups]
         tables.append((experiment, ablation_markdown(experiment, rows), rows))
     return tables
 
 
-__all__ = ["AblationGroup", "ablation_groups", "build_ablation_tables"]
+__all__ = ["AblationGroup", "ablation_groups", "baseline_groups", "build_ablation_tables"]

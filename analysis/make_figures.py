@@ -467,6 +467,7 @@ def ablation_curves(loaded: Sequence[Run], path: Path) -> Path:
     sweeps = ablation.ablation_groups(loaded)
     if not sweeps:
         raise Skip("no finished ablation runs; produce them with: python -m gaitlab --multirun experiment=ablation_cpg")
+    sweeps = {name: [*ablation.baseline_groups(name, sweep, loaded), *sweep] for name, sweep in sweeps.items()}
     groups = [g for sweep in sweeps.values() for g in sweep if g.policy == "deterministic" or len(sweep) == 1]
     seen, unique = set(), []
     for group in groups or [g for sweep in sweeps.values() for g in sweep]:
@@ -480,7 +481,9 @@ def ablation_curves(loaded: Sequence[Run], path: Path) -> Path:
     fig, axes = plt.subplots(len(experiments), len(methods), figsize=(6.2 * len(methods), 4.6 * len(experiments)),
                              squeeze=False, sharey=True)
     for ax, (experiment, method) in zip(axes.flat, [(e, m) for e in experiments for m in methods]):
-        for group in (g for g in unique if g.method == method and g.experiment == experiment):
+        panel = [g for g in unique if g.method == method and g.experiment == experiment]
+        env = next((str(g.runs[0].get("env.name")) for g in panel), "plain")
+        for group in panel:
             curves = collect.reward_curves_over_seeds(group.runs)
             if curves is None:
                 continue
@@ -490,10 +493,13 @@ def ablation_curves(loaded: Sequence[Run], path: Path) -> Path:
                     label=f"{group.variant} ({len(stacked)} seed{'s' if len(stacked) > 1 else ''})")
             if len(stacked) > 1:
                 ax.fill_between(grid, stacked.min(axis=0), stacked.max(axis=0), color=colors[group.variant], alpha=0.15, lw=0)
-        ax.set_title(f"{experiment}: {collect.METHOD_LABELS.get(method, method)}, plain environment")
+        ax.set_title(f"{experiment}: {collect.METHOD_LABELS.get(method, method)}, {env} environment")
         ax.set_xlabel("timesteps")
         ax.xaxis.set_major_formatter(EngFormatter(sep=""))
-        ax.legend(loc="upper left", fontsize=8)
+        if panel:
+            ax.legend(loc="upper left", fontsize=8)
+        if env != "plain":  # the thesis code's curves below are its plain-env runs
+            continue
         reference = THESIS_CODE_CURVES[THESIS_CODE_CURVES["method"] == method] if THESIS_CODE_CURVES is not None else None
         if reference is not None and len(reference):
             shown = reference[reference["timesteps"] <= ax.get_xlim()[1]]

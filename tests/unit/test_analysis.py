@@ -164,7 +164,7 @@ def test_analysis_imports_neither_pybullet_nor_torch():
 
 
 def test_ablation_rows_name_the_switch_they_change_and_stay_out_of_table_4_3():
-    rows = pd.read_csv(EXPECTED / "ablation_cpg.csv").fillna("")
+    rows = pd.read_csv(EXPECTED / "ablation_cpg.csv", keep_default_na=False)
     assert set(zip(rows["variant"], rows["policy"])) == {
         ("default", "deterministic"), ("default", "stochastic"),
         ("mapping_affine", "deterministic"), ("mapping_affine", "stochastic")}
@@ -173,6 +173,26 @@ def test_ablation_rows_name_the_switch_they_change_and_stay_out_of_table_4_3():
     assert set(rows.loc[rows["variant"] == "default", "n_seeds"]) == {2}
     plain = pd.read_csv(EXPECTED / "table_4_3.csv")
     assert not plain["runs"].str.contains("ablation").any()
+
+
+def test_slope_ablation_rows_are_compared_with_table_4_7s_own_runs(tmp_path):
+    for seed in (0, 1):
+        _copy_run(f"table_4_7/slope-cpg_mod/seed={seed}", tmp_path / "table_4_7" / f"seed={seed}")
+    row = _copy_run("table_4_7/slope-cpg_mod/seed=0", tmp_path / "ablation_slope" / "code_86pct_run" / "seed=0")
+    _edit_config(row, "experiment_name", "ablation_slope")
+    _edit_config(row, "variant", "code_86pct_run")
+    _edit_config(row, "ppo.n_steps", 512)
+    make_tables.main([str(tmp_path), "--out", str(tmp_path / "out")])
+    rows = pd.read_csv(tmp_path / "out" / "ablation_slope.csv", keep_default_na=False)
+    deterministic = rows[rows["policy"] == "deterministic"]
+    assert list(zip(deterministic["variant"], deterministic["n_seeds"])) == [("default", 2), ("code_86pct_run", 1)]
+    assert deterministic["runs"].iloc[0].count("table_4_7") == 2
+    assert list(deterministic["differs_in"]) == ["", "ppo.n_steps=512"]
+    assert "table_4_7's own runs" in (tmp_path / "out" / "ablation_slope.md").read_text()
+    table_4_7 = pd.read_csv(tmp_path / "out" / "table_4_7.csv")
+    assert not table_4_7["runs"].str.contains("ablation").any()  # the row stays out of the thesis table
+    figure = make_figures.make_figures([tmp_path], tmp_path / "figures", only=["fig_ablation"])["fig_ablation"]
+    assert figure is not None and figure.stat().st_size > 10_000  # baseline and row in a slope panel
 
 
 def test_robustness_table_sets_each_perturbation_beside_the_nominal_evaluation():
