@@ -30,6 +30,7 @@ Sample efficiency (the thesis argues it but never tabulates it), per seed:
 ``algorithms.py`` compares algorithms (when a table and method has runs of two or more),
 ``gaits.py`` tabulates the gait of every evaluated CPG policy (speed, drift, CPG parameters and
 which sit on a bound), ``terrain_gaits.py`` how it differs between platforms and ramps, and ``falls.py`` says where failed slope trials end (``--fall-margin``);
+``training_episodes.py`` buckets each slope run's training episodes by timestep (``--episode-bucket``);
 their notes say how.
 """
 
@@ -46,7 +47,8 @@ import pandas as pd
 if __package__ in (None, ""):  # run as a script: make `analysis` importable
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from analysis import ablation, algorithms, collect, falls, gaits, pairs, robustness, terrain_gaits  # noqa: E402
+from analysis import (ablation, algorithms, collect, falls, gaits, pairs, robustness, terrain_gaits,  # noqa: E402
+                      training_episodes)
 from analysis.collect import Group, TableSpec  # noqa: E402
 from analysis.formatting import (  # noqa: E402
     fmt, fmt_ci, fmt_int, fmt_range, fmt_success, markdown_table, provenance, seeds_text, several_algorithms,
@@ -379,7 +381,8 @@ def no_runs(title: str, command: str) -> str:
 
 def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWARD_THRESHOLD,
                  success: float = DEFAULT_SUCCESS_THRESHOLD, window: int = DEFAULT_SUCCESS_WINDOW,
-                 fall_margin_m: float = falls.FALL_MARGIN_M) -> str:
+                 fall_margin_m: float = falls.FALL_MARGIN_M,
+                 episode_bucket: int = training_episodes.BUCKET_STEPS) -> str:
     """Compute every table from the runs under ``roots``, write them to ``out``; returns the markdown."""
     loaded = collect.load_runs(roots)
     grouped = collect.group_runs(loaded)
@@ -465,6 +468,12 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
         markdown = falls.falls_markdown(rows)
         write(out, "falls_by_terrain", markdown, rows)
         sections.append(markdown)
+
+    rows = training_episodes.episode_rows(loaded, episode_bucket)
+    if rows:
+        markdown = training_episodes.episodes_markdown(rows, episode_bucket)
+        write(out, "training_episodes", markdown, rows)
+        sections.append(markdown)
     return "\n\n".join(sections) + "\n"
 
 
@@ -483,7 +492,12 @@ def parse_args(argv: Optional[Sequence[str]] = None) -> argparse.Namespace:
     parser.add_argument("--fall-margin", type=float, default=falls.FALL_MARGIN_M, metavar="METRES",
                         help="falls table: distance from a ramp's start or end within which a failed slope trial "
                              f"counts as ending there (default {falls.FALL_MARGIN_M:g} m)")
+    parser.add_argument("--episode-bucket", type=int, default=training_episodes.BUCKET_STEPS, metavar="TIMESTEPS",
+                        help="training-episodes table: timesteps per bucket of a slope run's training episodes "
+                             f"(default {training_episodes.BUCKET_STEPS:,})")
     args = parser.parse_args(argv)
+    if args.episode_bucket < 1:
+        parser.error("--episode-bucket must be a positive number of timesteps")
     if not 0.0 <= args.success_threshold <= 1.0:
         parser.error("--success-threshold must be in [0, 1]")
     if args.success_window < 1:
@@ -501,7 +515,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
             print(f"analysis: {root} does not exist; no runs from it", file=sys.stderr)
     print(f"analysis: reading finished runs under {', '.join(map(str, args.roots))}", file=sys.stderr)
     markdown = build_tables(args.roots, args.out, args.reward_threshold, args.success_threshold, args.success_window,
-                            args.fall_margin)
+                            args.fall_margin, args.episode_bucket)
     sys.stdout.write(markdown)
     print(f"analysis: tables written to {args.out}", file=sys.stderr)
     return 0

@@ -18,7 +18,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from analysis import ablation, collect, falls, make_figures, make_tables, pairs, robustness
+from analysis import ablation, collect, falls, make_figures, make_tables, pairs, robustness, training_episodes
 
 REPO = Path(__file__).resolve().parents[2]
 FIXTURE = REPO / "tests" / "fixtures" / "analysis"
@@ -287,6 +287,26 @@ def _sac_copy(source: str, target: Path, trials: str, monitor: str, progress: st
     meta.update(timesteps_done=timesteps, train_seconds=seconds)
     (run / "meta.json").write_text(json.dumps(meta))
     return run
+
+
+def test_training_episodes_are_bucketed_by_the_timestep_they_ended_at(tmp_path):
+    run = _copy_run("table_4_7/slope-cpg_mod/seed=0", tmp_path / "slope" / "seed=0")
+    _copy_run("table_4_3/plain-cpg_mod/seed=0", tmp_path / "plain" / "seed=0")  # plain: left out
+    _write(run / "train" / "monitor.csv", MONITOR_HEADER + "100.0,400,1.0,400,0.5,False,True\n"
+                                                           "300.0,800,2.0,1200,1.5,False,True\n"
+                                                           "900.0,2000,5.0,3200,10.2,True,False\n"
+                                                           "500.0,1000,7.0,3900,3.0,False,False\n")
+    rows = training_episodes.episode_rows(collect.load_runs([tmp_path]), bucket_steps=2000)
+    assert [(r["run"], r["from_timesteps"], r["episodes"]) for r in rows] == [
+        ("slope/seed=0", 0, 2), ("slope/seed=0", 2000, 2)]
+    first, second = rows
+    assert (first["mean_length_steps"], first["mean_return"], first["mean_final_x_m"]) == (600, 200, 1.0)
+    assert (first["max_final_x_m"], first["fell_share"], first["reached_goal_share"]) == (1.5, 1.0, 0.0)
+    assert (second["max_final_x_m"], second["fell_share"], second["reached_goal_share"]) == (10.2, 0.0, 0.5)
+    markdown = training_episodes.episodes_markdown(rows, bucket_steps=2000)
+    assert "| slope/seed=0 | PPO+CPG+mod | 0.002-0.004M | 2 | 1,500 | 700 | 6.60 | 10.20 | 50 % | 0 % |" in markdown
+    with pytest.raises(ValueError, match="bucket_steps"):
+        training_episodes.episode_rows([], bucket_steps=0)
 
 
 TRIALS_HEADER = "trial,seed,final_x_m,final_y_m,reached_goal,goal_time_s,fell,duration_s,return,cost_of_transport\n"
