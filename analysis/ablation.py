@@ -9,6 +9,7 @@ length of the last 100 training episodes), evaluation numbers from the run's tri
 from __future__ import annotations
 
 import math
+import sys
 from dataclasses import dataclass
 from typing import Any, Optional, Sequence
 
@@ -141,8 +142,8 @@ def _fmt(value: float, digits: int = 0) -> str:
     return "N/A" if value is None or not math.isfinite(value) else f"{value:,.{digits}f}"
 
 
-def ablation_markdown(experiment: str, rows: list[dict[str, Any]]) -> str:
-    """Markdown of one ablation sweep."""
+def ablation_markdown(experiment: str, rows: list[dict[str, Any]], baseline: Optional[str] = None) -> str:
+    """Markdown of one ablation sweep; ``baseline``: the experiment whose runs are its default rows."""
     headers = ["Variant", "Method", "Differs from default in", "Eval policy", "Seeds", "Timesteps",
                "Final / best ep_rew_mean", "Final ep_len_mean", "Steps to reward ≥ threshold (seeds)",
                "Seeds reaching it vs default [Fisher p]", "Mean final pose [m] [95% CI]", "Mean lateral drift [m]",
@@ -171,26 +172,37 @@ def ablation_markdown(experiment: str, rows: list[dict[str, Any]]) -> str:
             f"that reached it; Fisher p: two-sided exact test of that seed count against the default variant's (seeds "
             f"as the unit). Mean final pose: mean over seeds of each seed's mean over its trials (95 % percentile "
             f"bootstrap over seeds); success pools the trials (95 % Wilson). Lateral drift: mean |final_y_m|.")
-    if experiment in BASELINE_EXPERIMENTS:
-        note += (f" The default rows are {BASELINE_EXPERIMENTS[experiment]}'s own runs (this sweep does not repeat "
-                 f"them); each row's differences are against them.")
+    if baseline is not None:
+        note += (f" The default rows are {baseline}'s own runs (this sweep does not repeat them); each row's "
+                 f"differences are against them.")
     return "\n\n".join([f"### Ablation: {experiment}", "\n".join(lines), note])
 
 
 def baseline_groups(experiment: str, groups: Sequence[AblationGroup], loaded: Sequence[Run]) -> list[AblationGroup]:
     """The default rows of a sweep whose baseline lives in another experiment (BASELINE_EXPERIMENTS):
-    that experiment's runs of each (method, policy, model) the sweep has, on the sweep's env."""
+    that experiment's runs of each (method, policy, model) the sweep has without a default row,
+    trained in the sweep's env, by its algorithm and to its budget. A seed found twice keeps the
+    run under the baseline's own sweep directory (an extended copy elsewhere is left out)."""
     baseline = BASELINE_EXPERIMENTS.get(experiment)
-    if baseline is None or any(g.variant == REFERENCE_VARIANT for g in groups):
+    if baseline is None:
         return []
-    envs = {run.get("env.name") for g in groups for run in g.runs}
-    wanted = {(g.method, g.policy, g.model) for g in groups}
+    have_default = {(g.method, g.policy, g.model) for g in groups if g.variant == REFERENCE_VARIANT}
+    wanted = {(g.method, g.policy, g.model) for g in groups} - have_default
+    like = {(run.get("env.name"), run.algo, run.get("train.total_timesteps")) for g in groups for run in g.runs}
+    candidates = [run for run in loaded if run.task == "train" and run.get("experiment_name") == baseline
+                  and (run.get("env.name"), run.algo, run.get("train.total_timesteps")) in like]
+    candidates.sort(key=lambda run: (not run.name.startswith(f"{baseline}/"), run.name))
     buckets: dict[tuple[str, str, str], dict[int, Run]] = {}
-    for run in loaded:
+    for run in candidates:
         key = (str(run.get("method.name")), run.policy, run.model)
-        if (run.task == "train" and run.get("experiment_name") == baseline and run.get("env.name") in envs
-                and key in wanted):
-            buckets.setdefault(key, {})[run.seed] = run
+        if key not in wanted:
+            continue
+        seeds = buckets.setdefault(key, {})
+        if run.seed in seeds:
+            print(f"analysis: {experiment}'s baseline has two {baseline} runs of seed {run.seed} ({seeds[run.seed].name}, "
+                  f"{run.name}); keeping the first", file=sys.stderr)
+            continue
+        seeds[run.seed] = run
     order = {m: i for i, m in enumerate(collect.METHODS)}
     return [AblationGroup(experiment, REFERENCE_VARIANT, *key, runs=[seeds[s] for s in sorted(seeds)])
             for key, seeds in sorted(buckets.items(), key=lambda kv: (order.get(kv[0][0], 9), kv[0][1:]))]
@@ -200,10 +212,12 @@ def build_ablation_tables(loaded: Sequence[Run], reward_threshold: float) -> lis
     """(experiment, markdown, rows) for every ablation sweep among ``loaded``."""
     tables = []
     for experiment, groups in ablation_groups(loaded).items():
-        groups = [*baseline_groups(experiment, groups, loaded), *groups]
+        baselines = baseline_groups(experiment, groups, loaded)
+        groups = [*baselines, *groups]
         references = {(g.method, g.policy, g.model): g for g in groups if g.variant == REFERENCE_VARIANT}
         rows = [ablation_row(g, references.get((g.method, g.policy, g.model)), reward_threshold) for g in groups]
-        tables.append((experiment, ablation_markdown(experiment, rows), rows))
+        baseline = BASELINE_EXPERIMENTS[experiment] if baselines else None
+        tables.append((experiment, ablation_markdown(experiment, rows, baseline), rows))
     return tables
 
 

@@ -4,7 +4,7 @@ which CPG parameters sit on bounds").
 From the recorded trial of an evaluation (``eval*/trace.csv``: the fastest trial that reached
 the goal, else the longest), after the random start gait has been replaced (``t >= SETTLE_S``):
 the mean of each filtered CPG parameter (Eq 3.2's output, what the legs follow), the parameters
-that sit on a Table 3.5 bound (within ``BOUND_FRACTION`` of their range for at least
+that sit on a bound of the run's CPG ranges (Table 3.5 with its freq and duty ranges; within ``BOUND_FRACTION`` of their range for at least
 ``ON_BOUND_SHARE`` of the steps), the forward speed and the stride length (speed / f). From all
 trials of the evaluation (``trials.csv``): success, the mean lateral drift |y| at the end, and
 how soon the failed trials end (median duration).
@@ -21,6 +21,7 @@ import pandas as pd
 from analysis.collect import Group, Run, method_label
 from analysis.formatting import fmt, markdown_table
 from gaitlab import cpg
+from gaitlab.config import CPGConfig
 from gaitlab.runs import RunPaths
 
 SETTLE_S = 2.0  # the start gait is random (cpg.init_ranges); by 2 s the policy's gait has taken over
@@ -55,7 +56,9 @@ def has_cpg_trace(run: Run) -> bool:
 
 def cpg_bounds(run: Run) -> tuple[np.ndarray, np.ndarray]:
     """(low, high) of the CPG parameters the run's policy could command (its freq/duty ranges)."""
-    return cpg.param_bounds(tuple(run.get("cpg.freq_range", (1.5, 4.0))), tuple(run.get("cpg.duty_range", (0.5, 0.95))))
+    defaults = CPGConfig()  # saved configs older than a key get its default, as the runs did
+    return cpg.param_bounds(tuple(run.get("cpg.freq_range", defaults.freq_range)),
+                            tuple(run.get("cpg.duty_range", defaults.duty_range)))
 
 
 def run_dir_label(run: Run) -> str:
@@ -117,7 +120,8 @@ def gaits_markdown(rows: Sequence[dict[str, Any]]) -> str:
         f"Run: the run directory under the root searched (its config.yaml says how it differs). "
         f"The gait of each evaluation's recorded trial (its fastest success, else its longest trial) after "
         f"t = {SETTLE_S:g} s: means of the filtered CPG parameters (rad; d a fraction), speed and stride "
-        f"(speed / f). \"On a bound\": within {100 * BOUND_FRACTION:g} % of the parameter's Table 3.5 range from "
+        f"(speed / f). \"On a bound\": within {100 * BOUND_FRACTION:g} % of the parameter's range (Table 3.5, with the "
+        f"run's cpg.freq_range and cpg.duty_range) from "
         f"a bound for at least {100 * ON_BOUND_SHARE:g} % of those steps. Success, drift and the median "
         "duration of the failed trials are over all trials of the evaluation."
     )

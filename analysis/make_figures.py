@@ -476,13 +476,14 @@ def ablation_curves(loaded: Sequence[Run], path: Path) -> Path:
             unique.append(group)
     methods = [m for m in collect.METHODS if any(g.method == m for g in unique)]
     experiments = sorted({g.experiment for g in unique})
+    envs = {g.experiment: str(g.runs[0].get("env.name")) for g in unique}  # a sweep trains in one env
     variants = sorted({g.variant for g in unique}, key=lambda v: (v != ablation.REFERENCE_VARIANT, v))
     colors = {v: plt.get_cmap("tab20")(i % 20) for i, v in enumerate(variants)}
     fig, axes = plt.subplots(len(experiments), len(methods), figsize=(6.2 * len(methods), 4.6 * len(experiments)),
                              squeeze=False, sharey=True)
     for ax, (experiment, method) in zip(axes.flat, [(e, m) for e in experiments for m in methods]):
         panel = [g for g in unique if g.method == method and g.experiment == experiment]
-        env = next((str(g.runs[0].get("env.name")) for g in panel), "plain")
+        env = envs[experiment]
         for group in panel:
             curves = collect.reward_curves_over_seeds(group.runs)
             if curves is None:

@@ -64,13 +64,25 @@ def _mark_evaluated(root: Path) -> None:
     log.info(f"{root}: training and evaluation complete, marked done")
 
 
+def _own_evaluation_differences(cfg: Config, root: Path) -> list[str]:
+    """``eval.*`` keys (process count aside) where this command differs from the run's own
+    evaluation settings in its config.yaml."""
+    from gaitlab.learn.evaluate import load_run_config
+
+    own, asked = dataclasses.asdict(load_run_config(root).eval), dataclasses.asdict(cfg.eval)
+    return [f"eval.{key}={asked[key]!r} (the run's: {own[key]!r})"
+            for key in sorted(own) if key != "n_workers" and asked.get(key) != own[key]]
+
+
 def run_evaluate(cfg: Config) -> dict[str, float]:
     """Evaluate an existing run with this command's ``eval.*`` settings: the policies it lacks
     (all of them with ``overwrite=true``), into the run directory or ``eval.out_dir``."""
     from gaitlab.learn.evaluate import (
-        evaluate, evaluation_policies, format_summary, load_run_config, perturbation_settings,
+        evaluate, evaluation_policies, format_summary, load_run_config, perturbation_settings, resolve_model_choice,
+        trials_summary,
     )
     from gaitlab.runs import RunPaths, provenance, read_meta, update_meta
+    import pandas as pd
 
     root = resolve_run_dir(cfg)
     run_cfg = dataclasses.replace(load_run_config(root), eval=cfg.eval, run_dir=str(root))
@@ -91,12 +103,25 @@ def run_evaluate(cfg: Config) -> dict[str, float]:
             f"run_dir: {paths.root}/eval holds the {held} evaluation; add overwrite=true to replace it with the "
             f"{policies[0]} one, or keep it and list {policies[0]} in eval.extra_policies"
         )
-    done = [p for i, p in enumerate(policies) if (paths.eval_dir(None if i == 0 else p) / "trials.csv").exists()]
+    trials_of = {p: paths.eval_dir(None if i == 0 else p) / "trials.csv" for i, p in enumerate(policies)}
+    done = [p for p in policies if trials_of[p].exists()]
     unfinished = out_root is None and recorded.get("status") == "trained"  # trained, evaluation cut short
+    if unfinished and (differences := _own_evaluation_differences(cfg, root)):
+        log.warning(f"{root}: training finished but its own evaluation did not; this command's settings differ from "
+                    f"the run's ({'; '.join(differences)}), so the run stays unmarked. Rerun task=evaluate without "
+                    f"these eval.* overrides to complete it")
+        unfinished = False
+    kept: dict[str, dict] = {}  # the evaluations this command keeps, with their summaries
+    if not cfg.overwrite:
+        model_choice = resolve_model_choice(root, run_cfg.eval.model)
+        for policy in done:  # an evaluation that died after some policies left their trials without summaries
+            kept[policy] = (recorded.get("evaluations") or {}).get(policy) or trials_summary(
+                pd.read_csv(trials_of[policy]), root, policy, model_choice)
     if done and not cfg.overwrite:
         if len(done) == len(policies) and unfinished:
+            update_meta(root, evaluation=kept[policies[0]], evaluations={**(recorded.get("evaluations") or {}), **kept})
             _mark_evaluated(root)
-            return recorded.get("evaluation") or {}
+            return kept[policies[0]]
         if len(done) == len(policies):
             raise ConfigError(
                 f"run_dir: {paths.root} already has the evaluations {', '.join(done)}; add overwrite=true to replace "
@@ -104,7 +129,7 @@ def run_evaluate(cfg: Config) -> dict[str, float]:
             )
         log.info(f"keeping the existing evaluations {', '.join(done)} (overwrite=true redoes them)")
     summaries = evaluate(run_cfg, root, skip=() if cfg.overwrite else tuple(done), out_root=out_root)
-    merged = {**(recorded.get("evaluations") or {}), **summaries}
+    merged = {**(recorded.get("evaluations") or {}), **kept, **summaries}
     main = merged.get(policies[0]) or next(iter(summaries.values()))
     if summary_file is not None:
         summary_file.parent.mkdir(parents=True, exist_ok=True)

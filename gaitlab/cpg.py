@@ -150,7 +150,7 @@ def random_params(
     freq_range: Sequence[float] = (1.5, 4.0),
     duty_range: Optional[Sequence[float]] = None,
 ) -> np.ndarray:
-    """Return a float64 array (7,) drawn uniformly within Table 3.5's ranges (f in Hz, rad)."""
+    """Return a float64 array (7,) drawn uniformly within :func:`param_bounds` (f in Hz, rad)."""
     low, high = param_bounds(freq_range, duty_range)
     return rng.uniform(low, high)
 

@@ -36,7 +36,8 @@ LATENT_BOUND = 10.0
 
 
 def cpg_init_bounds(cfg: Config) -> tuple[np.ndarray, np.ndarray]:
-    """(low, high) of the start-of-episode CPG parameters: ``cpg.init_ranges``, else Table 3.5."""
+    """(low, high) of the start-of-episode CPG parameters: ``cpg.init_ranges``, else the config's
+    bounds (Table 3.5 with ``cpg.freq_range`` and ``cpg.duty_range``)."""
     if cfg.cpg.init_ranges is None:
         return cpg_param_bounds(cfg.cpg)
     ranges = np.array(cfg.cpg.init_ranges, dtype=np.float64)

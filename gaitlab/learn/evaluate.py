@@ -249,6 +249,11 @@ def evaluate_policy(cfg: Config, root: Path, policy: str, out_dir: Path) -> dict
     trials = pd.DataFrame(rows, columns=[*TRIAL_COLUMNS, *extra])
     trials.to_csv(out_dir / "trials.csv", index=False)
     _trace_frame(results[best][1]).to_csv(out_dir / "trace.csv", index=False, float_format="%.6g")
+    return trials_summary(trials, root, policy, model_choice)
+
+
+def trials_summary(trials: pd.DataFrame, root: Path, policy: str, model_choice: str) -> dict[str, Any]:
+    """The summary meta.json keeps of one policy's evaluation, from its trials."""
     summary: dict[str, Any] = summarize_trials(trials)
     meta = read_meta(root)
     summary.update(

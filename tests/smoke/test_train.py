@@ -161,29 +161,52 @@ def test_evaluate_task_reevaluates_a_finished_run(tmp_path):
     assert len(pd.read_csv(root / "eval" / "trials.csv")) == 3 and (root / "model.zip").exists()
 
 
+def _as_if_evaluation_died(paths: RunPaths, remove: tuple[str, ...]) -> dict:
+    """Status ``trained``, no done marker, no summaries, the trials of ``remove`` gone; returns the old meta."""
+    for name in remove:
+        for file in (paths.root / name).iterdir():
+            file.unlink()
+    paths.done.unlink(missing_ok=True)
+    meta = json.loads(paths.meta.read_text())
+    paths.meta.write_text(json.dumps({key: value for key, value in meta.items() if key not in ("evaluation", "evaluations")}
+                                     | {"status": "trained"}))
+    return meta
+
+
 def test_evaluate_task_completes_a_run_whose_own_evaluation_failed(tmp_path):
     root = tmp_path / "run"
     gaitlab(*TINY, f"run_dir={root}")
     paths = RunPaths(root)
-    for name in ("eval", "eval_stochastic"):  # as if the evaluation after training had crashed
-        for file in (root / name).iterdir():
-            file.unlink()
-    paths.done.unlink()
-    meta = json.loads(paths.meta.read_text())
-    meta.update(status="trained")
-    meta.pop("evaluations"), meta.pop("evaluation")
-    paths.meta.write_text(json.dumps(meta))
-    result = gaitlab("task=evaluate", f"run_dir={root}", "eval.episodes=2", "eval.time_limit_s=0.5",
-                     "eval.extra_policies=[stochastic]")
+    own_eval = [arg for arg in TINY if arg.startswith("eval.")]
+    _as_if_evaluation_died(paths, remove=("eval", "eval_stochastic"))
+    differing = gaitlab("task=evaluate", f"run_dir={root}", *own_eval, "eval.episodes=3")
+    assert "stays unmarked" in differing.stdout and "eval.episodes=3" in differing.stdout
+    assert not paths.done.exists() and len(pd.read_csv(paths.trials)) == 3
+
+    _as_if_evaluation_died(paths, remove=("eval", "eval_stochastic"))
+    other_workers = [arg for arg in own_eval if not arg.startswith("eval.n_workers")] + ["eval.n_workers=2"]
+    result = gaitlab("task=evaluate", f"run_dir={root}", *other_workers)  # the process count may differ
     assert "marked done" in result.stdout and paths.done.is_file()
     assert_run_contract(root, 512)
-    assert set(json.loads(paths.meta.read_text())["evaluations"]) == {"deterministic", "stochastic"}
-    paths.done.unlink()  # evaluations all there, the marker lost: task=evaluate only marks it
-    meta = json.loads(paths.meta.read_text())
-    paths.meta.write_text(json.dumps({**meta, "status": "trained"}))
+    finished = json.loads(paths.meta.read_text())
+    assert set(finished["evaluations"]) == {"deterministic", "stochastic"}
+
+    # the stochastic trials were written, the summaries never: they are rebuilt from the trials
+    _as_if_evaluation_died(paths, remove=("eval",))
+    before = (paths.root / "eval_stochastic" / "trials.csv").read_bytes()
+    result = gaitlab("task=evaluate", f"run_dir={root}", *own_eval)
+    assert "marked done" in result.stdout and "keeping the existing evaluations stochastic" in result.stdout
+    assert (paths.root / "eval_stochastic" / "trials.csv").read_bytes() == before
+    rebuilt = json.loads(paths.meta.read_text())["evaluations"]["stochastic"]
+    assert rebuilt == finished["evaluations"]["stochastic"]  # policy, model, trials and rates as first written
+
+    # every evaluation there, only the marker and summaries lost: task=evaluate marks it, running nothing
+    _as_if_evaluation_died(paths, remove=())
     before = paths.trials.read_bytes()
-    result = gaitlab("task=evaluate", f"run_dir={root}", "eval.episodes=2", "eval.extra_policies=[stochastic]")
+    result = gaitlab("task=evaluate", f"run_dir={root}", *own_eval)
     assert "marked done" in result.stdout and paths.done.is_file() and paths.trials.read_bytes() == before
+    meta = json.loads(paths.meta.read_text())
+    assert meta["evaluation"]["model"] == "best" and set(meta["evaluations"]) == {"deterministic", "stochastic"}
 
 
 def test_parallel_evaluation_gives_the_trials_of_a_serial_one(tmp_path):

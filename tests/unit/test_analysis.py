@@ -175,18 +175,22 @@ def test_ablation_rows_name_the_switch_they_change_and_stay_out_of_table_4_3():
     assert not plain["runs"].str.contains("ablation").any()
 
 
-def test_slope_ablation_rows_are_compared_with_table_4_7s_own_runs(tmp_path):
+def test_slope_ablation_rows_are_compared_with_table_4_7s_own_runs(tmp_path, capsys):
     for seed in (0, 1):
         _copy_run(f"table_4_7/slope-cpg_mod/seed={seed}", tmp_path / "table_4_7" / f"seed={seed}")
     row = _copy_run("table_4_7/slope-cpg_mod/seed=0", tmp_path / "ablation_slope" / "code_86pct_run" / "seed=0")
     _edit_config(row, "experiment_name", "ablation_slope")
     _edit_config(row, "variant", "code_86pct_run")
     _edit_config(row, "ppo.n_steps", 512)
+    extended = _copy_run("table_4_7/slope-cpg_mod/seed=0", tmp_path / "budget_1e7" / "seed=0")  # another budget
+    _edit_config(extended, "train.total_timesteps", 10_000)
+    _copy_run("table_4_7/slope-cpg_mod/seed=1", tmp_path / "copies" / "seed=1")  # seed 1 twice: table_4_7's kept
     make_tables.main([str(tmp_path), "--out", str(tmp_path / "out")])
+    assert "two table_4_7 runs of seed 1 (table_4_7/seed=1, copies/seed=1); keeping the first" in capsys.readouterr().err
     rows = pd.read_csv(tmp_path / "out" / "ablation_slope.csv", keep_default_na=False)
     deterministic = rows[rows["policy"] == "deterministic"]
     assert list(zip(deterministic["variant"], deterministic["n_seeds"])) == [("default", 2), ("code_86pct_run", 1)]
-    assert deterministic["runs"].iloc[0].count("table_4_7") == 2
+    assert deterministic["runs"].iloc[0] == "table_4_7/seed=0;table_4_7/seed=1"
     assert list(deterministic["differs_in"]) == ["", "ppo.n_steps=512"]
     assert "table_4_7's own runs" in (tmp_path / "out" / "ablation_slope.md").read_text()
     table_4_7 = pd.read_csv(tmp_path / "out" / "table_4_7.csv")
