@@ -1,0 +1,7 @@
+- experiment=table_4_7
+- train.total_timesteps=10000000
+- train.update_threads=1
+- train.progress_bar=false
+- method=cpg_mod
+- seed=0
+- run_dir='multirun/budget_1e7/slope-cpg_mod/seed=0'
