@@ -175,7 +175,7 @@ def test_ablation_rows_name_the_switch_they_change_and_stay_out_of_table_4_3():
     assert not plain["runs"].str.contains("ablation").any()
 
 
-def test_slope_ablation_rows_are_compared_with_table_4_7s_own_runs(tmp_path, capsys):
+def test_slope_ablation_rows_are_compared_with_table_4_7s_own_runs(tmp_path, capsys, monkeypatch):
     for seed in (0, 1):
         _copy_run(f"table_4_7/slope-cpg_mod/seed={seed}", tmp_path / "table_4_7" / f"seed={seed}")
     row = _copy_run("table_4_7/slope-cpg_mod/seed=0", tmp_path / "ablation_slope" / "code_86pct_run" / "seed=0")
@@ -195,8 +195,16 @@ def test_slope_ablation_rows_are_compared_with_table_4_7s_own_runs(tmp_path, cap
     assert "table_4_7's own runs" in (tmp_path / "out" / "ablation_slope.md").read_text()
     table_4_7 = pd.read_csv(tmp_path / "out" / "table_4_7.csv")
     assert not table_4_7["runs"].str.contains("ablation").any()  # the row stays out of the thesis table
-    figure = make_figures.make_figures([tmp_path], tmp_path / "figures", only=["fig_ablation"])["fig_ablation"]
-    assert figure is not None and figure.stat().st_size > 10_000  # baseline and row in a slope panel
+
+    drawn = []
+    original_save = make_figures._save
+    monkeypatch.setattr(make_figures, "_save", lambda fig, path: (drawn.append(
+        [(ax.get_title(), [t.get_text() for t in ax.get_legend().get_texts()]) for ax in fig.axes]),
+        original_save(fig, path))[1])
+    make_figures.make_figures([tmp_path], tmp_path / "figures", only=["fig_ablation"])
+    (panels,) = drawn
+    assert panels == [("ablation_slope: PPO+CPG+mod, slope environment",  # no thesis-code plain curves
+                       ["default (2 seeds)", "code_86pct_run (1 seed)"])]
 
 
 def test_robustness_table_sets_each_perturbation_beside_the_nominal_evaluation():
