@@ -169,7 +169,9 @@ def provenance() -> dict[str, Any]:
             versions[name] = None
     return {
         "git_commit": _git("rev-parse", "HEAD") or None,
-        "git_dirty": bool(_git("status", "--porcelain", "--untracked-files=no")),
+        # tracked results (multirun/, analysis/out/) change as runs train: only code and configs count
+        "git_dirty": bool(_git("status", "--porcelain", "--untracked-files=no", "--", ".",
+                               ":(exclude)multirun", ":(exclude)analysis/out")),
         "command": _command_line(),
         "python": sys.version.split()[0],
         "packages": versions,

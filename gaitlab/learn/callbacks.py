@@ -12,7 +12,7 @@ import math
 import signal
 import time
 from pathlib import Path
-from typing import Any, Optional
+from typing import Any, Callable, Optional
 
 import torch
 from stable_baselines3.common.callbacks import BaseCallback
@@ -158,12 +158,14 @@ class RolloutCheckpoint(BaseCallback):
     """Saves model + VecNormalize every ``every`` timesteps, at rollout boundaries, and
     stops training cleanly (returning False) once a stop signal was received."""
 
-    def __init__(self, paths: RunPaths, every: int, keep: int = 2, save_replay_buffer: bool = False) -> None:
+    def __init__(self, paths: RunPaths, every: int, keep: int = 2, save_replay_buffer: bool = False,
+                 on_save: Optional[Callable[[int], None]] = None) -> None:
         super().__init__()
         self.paths = paths
         self.every = every
         self.keep = keep
         self.save_replay_buffer = save_replay_buffer
+        self.on_save = on_save  # called with the checkpoint's timesteps once its files are complete
         self.boundary = 0
         self._last_saved: Optional[int] = None
         self.stop_signal: Optional[int] = None
@@ -197,6 +199,8 @@ class RolloutCheckpoint(BaseCallback):
         model_path.with_suffix(".tmp.zip").replace(model_path)
         self._last_saved = self.boundary
         self._prune()
+        if self.on_save is not None:
+            self.on_save(self.boundary)
         return model_path
 
     def _prune(self) -> None:

@@ -233,10 +233,12 @@ def train(cfg: Config, root: Path) -> Path:
     budget = total_timesteps(cfg)
     paths.config.write_text(to_yaml(cfg))
     meta = read_meta(root)
-    elapsed_before = float(meta.get("train_seconds", 0.0)) if checkpoint else 0.0
     if meta.get("status") == "trained" and paths.model.exists() and paths.vecnormalize.exists():
         log.info(f"{root} is already trained ({meta.get('timesteps_done')} timesteps); evaluating it")
         return root
+    if checkpoint:
+        meta = _close_killed_segment(paths, checkpoint[0])
+    elapsed_before = float(meta.get("train_seconds", 0.0)) if checkpoint else 0.0
     update_meta(
         root,
         **provenance(),
@@ -256,7 +258,13 @@ def train(cfg: Config, root: Path) -> Path:
     model.set_logger(
         Logger(str(paths.progress.parent), [AppendingCSVWriter(paths.progress), TensorBoardOutputFormat(str(paths.tensorboard))])
     )
-    saver = RolloutCheckpoint(paths, cfg.train.checkpoint_every, save_replay_buffer=cfg.algo.off_policy)
+    start_steps, start_time = model.num_timesteps, time.monotonic()
+
+    def note_checkpoint(steps: int) -> None:
+        _note_open_segment(paths, start_steps, steps, elapsed_before + time.monotonic() - start_time)
+
+    saver = RolloutCheckpoint(paths, cfg.train.checkpoint_every, save_replay_buffer=cfg.algo.off_policy,
+                              on_save=note_checkpoint)
     callbacks = [saver, EpisodeLog(paths.monitor, elapsed_before), ProgressLog(budget),
                  UpdateThreads(cfg.train.update_threads, cfg.train.torch_threads)]
     if cfg.train.save_best:
@@ -264,7 +272,6 @@ def train(cfg: Config, root: Path) -> Path:
         callbacks.insert(1, BestModel(paths, best_so_far, check_every=cfg.ppo.n_steps))
     if cfg.train.video_every is not None:  # after UpdateThreads: clips render with the rollout's torch threads
         callbacks.append(TrainingClips(cfg, paths.progress.parent / "clips"))
-    start_steps, start_time = model.num_timesteps, time.monotonic()
     try:
         with StopOnSignal(saver):
             model.learn(
@@ -302,7 +309,29 @@ def _record_segment(paths: RunPaths, from_steps: int, to_steps: int) -> None:
     meta = read_meta(paths.root)
     segment = {"from_timesteps": from_steps, "to_timesteps": to_steps, "git_commit": meta.get("git_commit"),
                "git_dirty": meta.get("git_dirty"), "ended": now_iso()}
-    update_meta(paths.root, segments=[*meta.get("segments", []), segment])
+    update_meta(paths.root, segments=[*meta.get("segments", []), segment], open_segment=None)
+
+
+def _note_open_segment(paths: RunPaths, from_steps: int, checkpoint_steps: int, train_seconds: float) -> None:
+    """After each checkpoint: this process's span so far and the training time up to it, so a
+    process that dies without recording its stop (SIGKILL, a lost machine) leaves both behind."""
+    meta = read_meta(paths.root)
+    segment = {"from_timesteps": from_steps, "to_timesteps": checkpoint_steps, "git_commit": meta.get("git_commit"),
+               "git_dirty": meta.get("git_dirty"), "ended": now_iso()}
+    update_meta(paths.root, open_segment=segment, train_seconds=round(train_seconds, 1))
+
+
+def _close_killed_segment(paths: RunPaths, resume_steps: int) -> dict:
+    """On resume: a span left open by a process that died is closed at the checkpoint resumed
+    from and marked ``killed``; returns the updated meta.json content."""
+    meta = read_meta(paths.root)
+    segment = meta.get("open_segment")
+    if not segment:
+        return meta
+    segment = {**segment, "to_timesteps": resume_steps, "killed": True}
+    log.warning(f"the process that trained {segment['from_timesteps']:,}-{resume_steps:,} timesteps "
+                f"(at {str(segment['git_commit'])[:7]}) died without recording its stop; resuming from its last checkpoint")
+    return update_meta(paths.root, segments=[*meta.get("segments", []), segment], open_segment=None)
 
 
 def _record_stop(paths, saver, model, start_steps, start_time, elapsed_before, status) -> None:

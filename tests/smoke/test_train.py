@@ -132,6 +132,35 @@ def test_resume_after_sigterm_reaches_the_exact_total_without_duplicated_logs(tm
     assert monitor["timesteps"].is_monotonic_increasing and monitor["timesteps"].max() <= 4096
 
 
+def test_a_killed_process_leaves_its_span_and_training_time_behind(tmp_path):
+    root = tmp_path / "killed"
+    args = [*TINY, "train.total_timesteps=2048", "train.checkpoint_every=512", f"run_dir={root}"]
+    process = subprocess.Popen([sys.executable, "-m", "gaitlab", *args], stdout=subprocess.DEVNULL,
+                               stderr=subprocess.DEVNULL)
+    deadline = time.time() + 300
+    while time.time() < deadline:  # until meta.json notes the second checkpoint
+        meta = json.loads((root / "meta.json").read_text()) if (root / "meta.json").exists() else {}
+        if (meta.get("open_segment") or {}).get("to_timesteps", 0) >= 1024:
+            break
+        time.sleep(0.1)
+    process.kill()  # SIGKILL: no handler runs, as when a session or machine ends
+    process.wait(timeout=60)
+    meta = json.loads((root / "meta.json").read_text())
+    assert meta["status"] == "running" and "segments" not in meta
+    killed_at, seconds_before = meta["open_segment"]["to_timesteps"], meta["train_seconds"]
+    assert 1024 <= killed_at < 2048 and seconds_before > 0
+
+    result = gaitlab(*args)
+    assert "died without recording its stop" in result.stderr + result.stdout
+    meta = json.loads((root / "meta.json").read_text())
+    resumed_from = meta["resumed_from_timesteps"]
+    assert resumed_from >= killed_at and meta["open_segment"] is None
+    first, second = meta["segments"]
+    assert (first["from_timesteps"], first["to_timesteps"], first["killed"]) == (0, resumed_from, True)
+    assert (second["from_timesteps"], second["to_timesteps"]) == (resumed_from, 2048) and "killed" not in second
+    assert meta["train_seconds"] > seconds_before  # the killed process's time is kept, not restarted
+
+
 def test_resume_with_a_different_config_is_refused(tmp_path):
     root = tmp_path / "run"
     gaitlab(*TINY, f"run_dir={root}")
