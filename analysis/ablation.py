@@ -35,6 +35,7 @@ class AblationGroup:
     policy: str
     model: str
     runs: list[Run]
+    budget: Any = None  # train.total_timesteps: a run extended to another budget is a row of its own
 
     @property
     def label(self) -> str:
@@ -42,20 +43,27 @@ class AblationGroup:
 
 
 def ablation_groups(loaded: Sequence[Run]) -> dict[str, list[AblationGroup]]:
-    """Ablation runs grouped per experiment, then by (variant, method, policy, model)."""
-    buckets: dict[tuple[str, str, str, str, str], dict[int, Run]] = {}
+    """Ablation runs grouped per experiment, then by (variant, method, policy, model, budget)."""
+    buckets: dict[tuple[str, str, str, str, str, Any], dict[int, Run]] = {}
     for run in loaded:
         if run.task != "train" or not collect.is_ablation(run):
             continue
         key = (str(run.get("experiment_name")), str(run.get("variant", "default")), str(run.get("method.name")),
-               run.policy, run.model)
+               run.policy, run.model, run.get("train.total_timesteps"))
         buckets.setdefault(key, {})[run.seed] = run
     order = {m: i for i, m in enumerate(collect.METHODS)}
     grouped: dict[str, list[AblationGroup]] = {}
-    for key in sorted(buckets, key=lambda k: (k[0], k[1] != REFERENCE_VARIANT, k[1], order.get(k[2], 9), k[3], k[4])):
+    for key in sorted(buckets, key=lambda k: (k[0], k[1] != REFERENCE_VARIANT, k[1], order.get(k[2], 9), k[3], k[4],
+                                              budget_order(k[5]))):
         seeds = buckets[key]
-        grouped.setdefault(key[0], []).append(AblationGroup(*key, runs=[seeds[s] for s in sorted(seeds)]))
+        grouped.setdefault(key[0], []).append(
+            AblationGroup(*key[:5], runs=[seeds[s] for s in sorted(seeds)], budget=key[5]))
     return grouped
+
+
+def budget_order(budget: Any) -> float:
+    """Sort key of a ``train.total_timesteps`` value (unknown budgets last)."""
+    return float(budget) if isinstance(budget, (int, float)) else math.inf
 
 
 def training_config(run: Run) -> dict[str, Any]:
@@ -180,21 +188,21 @@ def ablation_markdown(experiment: str, rows: list[dict[str, Any]], baseline: Opt
 
 def baseline_groups(experiment: str, groups: Sequence[AblationGroup], loaded: Sequence[Run]) -> list[AblationGroup]:
     """The default rows of a sweep whose baseline lives in another experiment (BASELINE_EXPERIMENTS):
-    that experiment's runs of each (method, policy, model) the sweep has without a default row,
-    trained in the sweep's env, by its algorithm and to its budget. A seed found twice keeps the
-    run under the baseline's own sweep directory (an extended copy elsewhere is left out)."""
+    that experiment's runs of each (method, policy, model, budget) the sweep has without a default
+    row, trained in the sweep's env and by its algorithm. A seed found twice keeps the run under
+    the baseline's own sweep directory (a copy elsewhere at the same budget is left out)."""
     baseline = BASELINE_EXPERIMENTS.get(experiment)
     if baseline is None:
         return []
-    have_default = {(g.method, g.policy, g.model) for g in groups if g.variant == REFERENCE_VARIANT}
-    wanted = {(g.method, g.policy, g.model) for g in groups} - have_default
-    like = {(run.get("env.name"), run.algo, run.get("train.total_timesteps")) for g in groups for run in g.runs}
+    have_default = {(g.method, g.policy, g.model, g.budget) for g in groups if g.variant == REFERENCE_VARIANT}
+    wanted = {(g.method, g.policy, g.model, g.budget) for g in groups} - have_default
+    like = {(run.get("env.name"), run.algo) for g in groups for run in g.runs}
     candidates = [run for run in loaded if run.task == "train" and run.get("experiment_name") == baseline
-                  and (run.get("env.name"), run.algo, run.get("train.total_timesteps")) in like]
+                  and (run.get("env.name"), run.algo) in like]
     candidates.sort(key=lambda run: (not run.name.startswith(f"{baseline}/"), run.name))
-    buckets: dict[tuple[str, str, str], dict[int, Run]] = {}
+    buckets: dict[tuple[str, str, str, Any], dict[int, Run]] = {}
     for run in candidates:
-        key = (str(run.get("method.name")), run.policy, run.model)
+        key = (str(run.get("method.name")), run.policy, run.model, run.get("train.total_timesteps"))
         if key not in wanted:
             continue
         seeds = buckets.setdefault(key, {})
@@ -204,8 +212,9 @@ def baseline_groups(experiment: str, groups: Sequence[AblationGroup], loaded: Se
             continue
         seeds[run.seed] = run
     order = {m: i for i, m in enumerate(collect.METHODS)}
-    return [AblationGroup(experiment, REFERENCE_VARIANT, *key, runs=[seeds[s] for s in sorted(seeds)])
-            for key, seeds in sorted(buckets.items(), key=lambda kv: (order.get(kv[0][0], 9), kv[0][1:]))]
+    return [AblationGroup(experiment, REFERENCE_VARIANT, *key[:3], runs=[seeds[s] for s in sorted(seeds)], budget=key[3])
+            for key, seeds in sorted(buckets.items(),
+                                     key=lambda kv: (order.get(kv[0][0], 9), kv[0][1:3], budget_order(kv[0][3])))]
 
 
 def build_ablation_tables(loaded: Sequence[Run], reward_threshold: float) -> list[tuple[str, str, list[dict[str, Any]]]]:
@@ -214,11 +223,12 @@ def build_ablation_tables(loaded: Sequence[Run], reward_threshold: float) -> lis
     for experiment, groups in ablation_groups(loaded).items():
         baselines = baseline_groups(experiment, groups, loaded)
         groups = [*baselines, *groups]
-        references = {(g.method, g.policy, g.model): g for g in groups if g.variant == REFERENCE_VARIANT}
-        rows = [ablation_row(g, references.get((g.method, g.policy, g.model)), reward_threshold) for g in groups]
+        references = {(g.method, g.policy, g.model, g.budget): g for g in groups if g.variant == REFERENCE_VARIANT}
+        rows = [ablation_row(g, references.get((g.method, g.policy, g.model, g.budget)), reward_threshold)
+                for g in groups]
         baseline = BASELINE_EXPERIMENTS[experiment] if baselines else None
         tables.append((experiment, ablation_markdown(experiment, rows, baseline), rows))
     return tables
 
 
-__all__ = ["AblationGroup", "ablation_groups", "baseline_groups", "build_ablation_tables"]
+__all__ = ["AblationGroup", "ablation_groups", "baseline_groups", "budget_order", "build_ablation_tables"]

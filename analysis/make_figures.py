@@ -471,8 +471,8 @@ def ablation_curves(loaded: Sequence[Run], path: Path) -> Path:
     groups = [g for sweep in sweeps.values() for g in sweep if g.policy == "deterministic" or len(sweep) == 1]
     seen, unique = set(), []
     for group in groups or [g for sweep in sweeps.values() for g in sweep]:
-        if (group.experiment, group.variant, group.method) not in seen:  # one curve per training config
-            seen.add((group.experiment, group.variant, group.method))
+        if (group.experiment, group.variant, group.method, group.budget) not in seen:  # one curve per training config
+            seen.add((group.experiment, group.variant, group.method, group.budget))
             unique.append(group)
     methods = [m for m in collect.METHODS if any(g.method == m for g in unique)]
     experiments = sorted({g.experiment for g in unique})
@@ -484,14 +484,17 @@ def ablation_curves(loaded: Sequence[Run], path: Path) -> Path:
     for ax, (experiment, method) in zip(axes.flat, [(e, m) for e in experiments for m in methods]):
         panel = [g for g in unique if g.method == method and g.experiment == experiment]
         env = envs[experiment]
+        budgets = {v: sorted({g.budget for g in panel if g.variant == v}, key=ablation.budget_order) for v in variants}
         for group in panel:
             curves = collect.reward_curves_over_seeds(group.runs)
             if curves is None:
                 continue
             grid, stacked = curves
             width = 2.4 if group.variant == ablation.REFERENCE_VARIANT else 1.5
-            ax.plot(grid, stacked.mean(axis=0), color=colors[group.variant], lw=width,
-                    label=f"{group.variant} ({len(stacked)} seed{'s' if len(stacked) > 1 else ''})")
+            extended = group.budget != budgets[group.variant][0]  # a longer budget of the same variant: dashed
+            budget = f", {group.budget:,} steps" if len(budgets[group.variant]) > 1 else ""
+            ax.plot(grid, stacked.mean(axis=0), color=colors[group.variant], lw=width, ls="--" if extended else "-",
+                    label=f"{group.variant}{budget} ({len(stacked)} seed{'s' if len(stacked) > 1 else ''})")
             if len(stacked) > 1:
                 ax.fill_between(grid, stacked.min(axis=0), stacked.max(axis=0), color=colors[group.variant], alpha=0.15, lw=0)
         ax.set_title(f"{experiment}: {collect.METHOD_LABELS.get(method, method)}, {env} environment")

@@ -13,7 +13,7 @@ defaults:
   - policy: null         # a shipped policy (conf/policy/): task=evaluate|video policy=plain_cpg_mod
   - perturb: null        # a robustness evaluation (conf/perturb/): task=evaluate perturb=imu_noise
 
-task: train              # train (then evaluate) | evaluate | rollout | bench
+task: train              # train (then evaluate) | evaluate | rollout | bench | collect | vae | probe | video | fork
 seed: 0
 experiment_name: default
 run_dir: outputs/${env.name}-${method.name}${algo.dir_suffix}/seed=${seed}

@@ -176,6 +176,10 @@ def run_task(cfg: Config) -> None:
         from gaitlab.video import run_video
 
         print(json.dumps(run_video(cfg)))
+    elif cfg.task == "fork":
+        from gaitlab.fork import fork_run
+
+        print(json.dumps(fork_run(cfg, resolve_run_dir(cfg))))
     elif cfg.task == "vae":  # vision (issue 4)
         from gaitlab.vision.train import train_vae
 

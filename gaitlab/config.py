@@ -19,7 +19,7 @@ from omegaconf import DictConfig, OmegaConf
 CONF_DIR = Path(__file__).resolve().parent.parent / "conf"
 ENV_NAMES = ("plain", "slope")
 METHOD_NAMES = ("direct", "cpg", "cpg_mod")
-TASKS = ("train", "evaluate", "rollout", "bench", "collect", "vae", "video", "probe")
+TASKS = ("train", "evaluate", "rollout", "bench", "collect", "vae", "video", "probe", "fork")
 PENALTIES = ("time", "distance")
 ACTIVATIONS = ("tanh", "relu", "elu", "leaky_relu")
 VEC_ENVS = ("dummy", "subproc")
@@ -692,6 +692,14 @@ class CameraConfig:
 
 
 @dataclass
+class ForkConfig:
+    """``task=fork``: the finished run to copy into ``run_dir``, and why (kept in meta.json)."""
+
+    source: Optional[str] = None
+    why: str = ""
+
+
+@dataclass
 class CollectConfig:
     """``task=collect``: VAE images from camera poses sampled along seeded slope paths."""
 
@@ -785,6 +793,7 @@ class Config:
     eval: EvalConfig = field(default_factory=EvalConfig)
     rollout: RolloutConfig = field(default_factory=RolloutConfig)
     bench: BenchConfig = field(default_factory=BenchConfig)
+    fork: ForkConfig = field(default_factory=ForkConfig)
     video: VideoConfig = field(default_factory=VideoConfig)
     experiment_name: str = "default"
     variant: str = "default"  # an ablation row's name (conf/ablation/); bookkeeping only

@@ -316,3 +316,25 @@ def test_raising_the_budget_extends_a_finished_run_from_its_final_model(tmp_path
     assert (root / "eval_at_512" / "trials.csv").exists() and (root / "done").exists()
     progress = pd.read_csv(root / "train" / "progress.csv")
     assert progress["time/total_timesteps"].tolist() == [256, 512, 768, 1024]
+
+
+def test_a_forked_copy_extends_while_its_source_stays_as_it_was(tmp_path):
+    source, copy = tmp_path / "source", tmp_path / "copy"
+    gaitlab(*TINY, f"run_dir={source}")
+    before = {p.relative_to(source): p.read_bytes() for p in source.rglob("*") if p.is_file()}
+    refused = gaitlab("task=fork", f"fork.source={tmp_path / 'none'}", "fork.why=test", f"run_dir={copy}", check=False)
+    assert refused.returncode == 2 and "not a finished run" in refused.stderr
+    unexplained = gaitlab("task=fork", f"fork.source={source}", f"run_dir={copy}", check=False)
+    assert unexplained.returncode == 2 and "fork.why" in unexplained.stderr
+    gaitlab("task=fork", f"fork.source={source}", "fork.why=a longer budget", f"run_dir={copy}")
+    assert not (copy / "checkpoints").exists() and (copy / "model.zip").read_bytes() == before[Path("model.zip")]
+    again = gaitlab("task=fork", f"fork.source={source}", "fork.why=twice", f"run_dir={copy}", check=False)
+    assert again.returncode == 2 and "already holds a run" in again.stderr
+
+    gaitlab(*TINY, "train.total_timesteps=1024", f"run_dir={copy}")
+    meta = json.loads((copy / "meta.json").read_text())
+    assert meta["copied_from"]["run_dir"] == str(source) and meta["copied_from"]["timesteps"] == 512
+    assert meta["copied_from"]["why"] == "a longer budget" and meta["timesteps_done"] == 1024
+    assert (copy / "eval_at_512" / "trials.csv").exists() and (copy / "done").exists()
+    after = {p.relative_to(source): p.read_bytes() for p in source.rglob("*") if p.is_file()}
+    assert after == before  # the source is untouched

@@ -185,13 +185,19 @@ def test_slope_ablation_rows_are_compared_with_table_4_7s_own_runs(tmp_path, cap
     extended = _copy_run("table_4_7/slope-cpg_mod/seed=0", tmp_path / "budget_1e7" / "seed=0")  # another budget
     _edit_config(extended, "train.total_timesteps", 10_000)
     _copy_run("table_4_7/slope-cpg_mod/seed=1", tmp_path / "copies" / "seed=1")  # seed 1 twice: table_4_7's kept
+    row_extended = _copy_run("table_4_7/slope-cpg_mod/seed=0", tmp_path / "ablation_copy" / "seed=0")
+    for key, value in (("experiment_name", "ablation_slope"), ("variant", "code_86pct_run"), ("ppo.n_steps", 512),
+                       ("train.total_timesteps", 10_000)):  # the row's seed 0 again, at the extended budget
+        _edit_config(row_extended, key, value)
     make_tables.main([str(tmp_path), "--out", str(tmp_path / "out")])
     assert "two table_4_7 runs of seed 1 (table_4_7/seed=1, copies/seed=1); keeping the first" in capsys.readouterr().err
     rows = pd.read_csv(tmp_path / "out" / "ablation_slope.csv", keep_default_na=False)
     deterministic = rows[rows["policy"] == "deterministic"]
-    assert list(zip(deterministic["variant"], deterministic["n_seeds"])) == [("default", 2), ("code_86pct_run", 1)]
-    assert deterministic["runs"].iloc[0] == "table_4_7/seed=0;table_4_7/seed=1"
-    assert list(deterministic["differs_in"]) == ["", "ppo.n_steps=512"]
+    # each budget is a row of its own, compared with the baseline at that budget
+    assert list(zip(deterministic["variant"], deterministic["n_seeds"], deterministic["runs"])) == [
+        ("default", 2, "table_4_7/seed=0;table_4_7/seed=1"), ("default", 1, "budget_1e7/seed=0"),
+        ("code_86pct_run", 1, "ablation_slope/code_86pct_run/seed=0"), ("code_86pct_run", 1, "ablation_copy/seed=0")]
+    assert list(deterministic["differs_in"]) == ["", "", "ppo.n_steps=512", "ppo.n_steps=512"]
     assert "table_4_7's own runs" in (tmp_path / "out" / "ablation_slope.md").read_text()
     table_4_7 = pd.read_csv(tmp_path / "out" / "table_4_7.csv")
     assert not table_4_7["runs"].str.contains("ablation").any()  # the row stays out of the thesis table
@@ -204,7 +210,8 @@ def test_slope_ablation_rows_are_compared_with_table_4_7s_own_runs(tmp_path, cap
     make_figures.make_figures([tmp_path], tmp_path / "figures", only=["fig_ablation"])
     (panels,) = drawn
     assert panels == [("ablation_slope: PPO+CPG+mod, slope environment",  # no thesis-code plain curves
-                       ["default (2 seeds)", "code_86pct_run (1 seed)"])]
+                       ["default, 1,024 steps (2 seeds)", "default, 10,000 steps (1 seed)",  # the fixture's budget
+                        "code_86pct_run, 1,024 steps (1 seed)", "code_86pct_run, 10,000 steps (1 seed)"])]
 
 
 def test_robustness_table_sets_each_perturbation_beside_the_nominal_evaluation():
