@@ -45,12 +45,21 @@ class AblationGroup:
 def ablation_groups(loaded: Sequence[Run]) -> dict[str, list[AblationGroup]]:
     """Ablation runs grouped per experiment, then by (variant, method, policy, model, budget)."""
     buckets: dict[tuple[str, str, str, str, str, Any], dict[int, Run]] = {}
-    for run in loaded:
-        if run.task != "train" or not collect.is_ablation(run):
-            continue
+    ablations = [run for run in loaded if run.task == "train" and collect.is_ablation(run)]
+    # a seed found twice (a copy not yet extended) keeps the run under the sweep's own directory
+    ablations.sort(key=lambda run: (not run.name.startswith(f"{run.get('experiment_name')}/"), run.name))
+    warned: set = set()
+    for run in ablations:
         key = (str(run.get("experiment_name")), str(run.get("variant", "default")), str(run.get("method.name")),
                run.policy, run.model, run.get("train.total_timesteps"))
-        buckets.setdefault(key, {})[run.seed] = run
+        seeds = buckets.setdefault(key, {})
+        if run.seed in seeds:
+            if run.root not in warned:  # one warning per run, not per evaluation policy
+                warned.add(run.root)
+                print(f"analysis: {key[0]} {key[1]} has two runs of seed {run.seed} at one budget "
+                      f"({seeds[run.seed].name}, {run.name}); keeping the first", file=sys.stderr)
+            continue
+        seeds[run.seed] = run
     order = {m: i for i, m in enumerate(collect.METHODS)}
     grouped: dict[str, list[AblationGroup]] = {}
     for key in sorted(buckets, key=lambda k: (k[0], k[1] != REFERENCE_VARIANT, k[1], order.get(k[2], 9), k[3], k[4],

@@ -5,7 +5,8 @@ they did. ``train/monitor.csv`` has one row per training episode: its return ``r
 ``l`` (policy steps), the timestep it ended at, the base's final x ``x_m``, ``reached_goal`` and
 ``fell``. This table buckets a run's episodes by the timestep they ended at and reports, per
 bucket, their count, mean length and return, mean and farthest final x, and the shares that
-reached the goal and that fell. Plain runs are left out: their learning shows in the
+reached the goal and that fell; a copy extended from another run (``task=fork``) only its
+episodes after the copy. Plain runs are left out: their learning shows in the
 sample-efficiency table, and their episodes seldom end short of the time limit once they walk.
 """
 
@@ -36,6 +37,9 @@ def episode_rows(loaded: Sequence[Run], bucket_steps: int = BUCKET_STEPS) -> lis
     rows = []
     for run in _training_runs(loaded):
         episodes = runs.load_monitor(run.root)
+        copied_at = (run.meta.get("copied_from") or {}).get("timesteps")
+        if copied_at is not None:  # a copy's earlier episodes are its source's rows
+            episodes = episodes[episodes["timesteps"] > copied_at].copy()
         if episodes.empty:
             continue
         episodes["bucket"] = (episodes["timesteps"] // bucket_steps) * bucket_steps
@@ -64,7 +68,8 @@ def episodes_markdown(rows: Sequence[dict[str, Any]], bucket_steps: int = BUCKET
             for r in rows]
     note = (f"Every training episode of each finished slope run (train/monitor.csv), bucketed by the timestep it ended "
             f"at ({bucket_steps:,} timesteps per bucket): mean length and return, the base's mean and farthest final "
-            f"x, and the shares that reached the goal and that fell (the rest hit the time limit or another end).")
+            f"x, and the shares that reached the goal and that fell (the rest hit the time limit or another end). A copy "
+            f"extended from another run (meta.json's copied_from) lists only the episodes after the copy.")
     return "\n\n".join(["### Training episodes over training (slope runs)", markdown_table(headers, body), note])
 
 

@@ -189,8 +189,12 @@ def test_slope_ablation_rows_are_compared_with_table_4_7s_own_runs(tmp_path, cap
     for key, value in (("experiment_name", "ablation_slope"), ("variant", "code_86pct_run"), ("ppo.n_steps", 512),
                        ("train.total_timesteps", 10_000)):  # the row's seed 0 again, at the extended budget
         _edit_config(row_extended, key, value)
+    shutil.copytree(row, tmp_path / "fork" / "seed=0")  # a copy not yet extended: the sweep's own run is kept
     make_tables.main([str(tmp_path), "--out", str(tmp_path / "out")])
-    assert "two table_4_7 runs of seed 1 (table_4_7/seed=1, copies/seed=1); keeping the first" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "two table_4_7 runs of seed 1 (table_4_7/seed=1, copies/seed=1); keeping the first" in err
+    assert err.count("ablation_slope code_86pct_run has two runs of seed 0 at one budget "
+                     "(ablation_slope/code_86pct_run/seed=0, fork/seed=0); keeping the first") == 1
     rows = pd.read_csv(tmp_path / "out" / "ablation_slope.csv", keep_default_na=False)
     deterministic = rows[rows["policy"] == "deterministic"]
     # each budget is a row of its own, compared with the baseline at that budget
@@ -326,6 +330,13 @@ def test_training_episodes_are_bucketed_by_the_timestep_they_ended_at(tmp_path):
     assert "| slope/seed=0 | PPO+CPG+mod | 0.002-0.004M | 2 | 1,500 | 700 | 6.60 | 10.20 | 50 % | 0 % |" in markdown
     with pytest.raises(ValueError, match="bucket_steps"):
         training_episodes.episode_rows([], bucket_steps=0)
+    copy = _copy_run("table_4_7/slope-cpg_mod/seed=0", tmp_path / "copy" / "seed=0")  # extended from 1,200 on
+    shutil.copy(run / "train" / "monitor.csv", copy / "train" / "monitor.csv")
+    meta = json.loads((copy / "meta.json").read_text())
+    (copy / "meta.json").write_text(json.dumps({**meta, "copied_from": {"run_dir": "slope/seed=0", "timesteps": 1200}}))
+    rows = training_episodes.episode_rows(collect.load_runs([tmp_path]), bucket_steps=2000)
+    assert [(r["run"], r["from_timesteps"], r["episodes"]) for r in rows] == [
+        ("copy/seed=0", 2000, 2), ("slope/seed=0", 0, 2), ("slope/seed=0", 2000, 2)]
 
 
 TRIALS_HEADER = "trial,seed,final_x_m,final_y_m,reached_goal,goal_time_s,fell,duration_s,return,cost_of_transport\n"
