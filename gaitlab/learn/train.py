@@ -149,7 +149,7 @@ def prepare_run_dir(cfg: Config, root: Path) -> Optional[tuple[int, Path, Path]]
                 suffix = "" if policy is None else f"_{policy}"
                 paths.eval_dir(policy).rename(root / f"eval_at_{steps}{suffix}")
         paths.done.unlink()
-        update_meta(root, status="extending")
+        update_meta(root, status="extending", extended_from=steps)
         log.info(f"extending finished run {root} from {steps:,} to {total_timesteps(cfg):,} timesteps")
         truncate_logs(paths, steps)
         return extension
@@ -161,6 +161,11 @@ def prepare_run_dir(cfg: Config, root: Path) -> Optional[tuple[int, Path, Path]]
             elif target.exists():
                 target.unlink()
     checkpoint = latest_checkpoint(root)
+    extended_from = read_meta(root).get("extended_from")
+    if extended_from is not None and (checkpoint is None or checkpoint[0] < extended_from) and paths.model.exists():
+        # an extension that died before its first checkpoint restarts from the final model it
+        # extends, not from scratch nor from an older checkpoint of the first budget
+        checkpoint = (int(extended_from), paths.model, paths.vecnormalize)
     if (checkpoint is not None or paths.model.exists()) and paths.config.exists():
         _refuse_if_config_differs(paths, cfg, "an unfinished run")
     if checkpoint is None:

@@ -1,6 +1,7 @@
 """End-to-end runner: train + evaluate on tiny budgets, the run-directory contract,
 resume after a kill, determinism, sweeps and the error cases."""
 
+import dataclasses
 import json
 import signal
 import subprocess
@@ -316,6 +317,26 @@ def test_raising_the_budget_extends_a_finished_run_from_its_final_model(tmp_path
     assert (root / "eval_at_512" / "trials.csv").exists() and (root / "done").exists()
     progress = pd.read_csv(root / "train" / "progress.csv")
     assert progress["time/total_timesteps"].tolist() == [256, 512, 768, 1024]
+
+
+def test_an_extension_killed_before_its_first_checkpoint_restarts_from_the_final_model(tmp_path):
+    from gaitlab.learn.evaluate import load_run_config
+    from gaitlab.learn.train import prepare_run_dir
+
+    root = tmp_path / "run"
+    gaitlab(*TINY, f"run_dir={root}")
+    saved = load_run_config(root)
+    longer = dataclasses.replace(saved, train=dataclasses.replace(saved.train, total_timesteps=1024))
+    assert prepare_run_dir(longer, root)[0] == 512  # the extension starts ...
+    # ... and its process dies before a checkpoint: the rerun resumes at 512 from model.zip
+    steps, model, _ = prepare_run_dir(longer, root)
+    assert (steps, model.name) == (512, "model.zip")
+    assert pd.read_csv(root / "train" / "progress.csv")["time/total_timesteps"].tolist() == [256, 512]
+    gaitlab(*TINY, "train.total_timesteps=1024", f"run_dir={root}")
+    meta = json.loads((root / "meta.json").read_text())
+    assert meta["timesteps_done"] == 1024 and meta["resumed_from_timesteps"] == 512
+    assert pd.read_csv(root / "train" / "progress.csv")["time/total_timesteps"].tolist() == [256, 512, 768, 1024]
+    assert (root / "eval_at_512" / "trials.csv").exists() and (root / "done").exists()
 
 
 def test_a_forked_copy_extends_while_its_source_stays_as_it_was(tmp_path):
