@@ -312,17 +312,20 @@ def train(cfg: Config, root: Path) -> Path:
 def _record_segment(paths: RunPaths, from_steps: int, to_steps: int) -> None:
     """Append this process's span of timesteps and its code version to meta.json's segments."""
     meta = read_meta(paths.root)
-    segment = {"from_timesteps": from_steps, "to_timesteps": to_steps, "git_commit": meta.get("git_commit"),
-               "git_dirty": meta.get("git_dirty"), "ended": now_iso()}
+    segment = _segment_entry(meta, from_steps, to_steps)
     update_meta(paths.root, segments=[*meta.get("segments", []), segment], open_segment=None)
+
+
+def _segment_entry(meta: dict, from_steps: int, to_steps: int) -> dict:
+    """One span of timesteps with the code version (meta.json's provenance) that trained it."""
+    return {"from_timesteps": from_steps, "to_timesteps": to_steps, "git_commit": meta.get("git_commit"),
+            "git_dirty": meta.get("git_dirty"), "ended": now_iso()}
 
 
 def _note_open_segment(paths: RunPaths, from_steps: int, checkpoint_steps: int, train_seconds: float) -> None:
     """After each checkpoint: this process's span so far and the training time up to it, so a
     process that dies without recording its stop (SIGKILL, a lost machine) leaves both behind."""
-    meta = read_meta(paths.root)
-    segment = {"from_timesteps": from_steps, "to_timesteps": checkpoint_steps, "git_commit": meta.get("git_commit"),
-               "git_dirty": meta.get("git_dirty"), "ended": now_iso()}
+    segment = _segment_entry(read_meta(paths.root), from_steps, checkpoint_steps)
     update_meta(paths.root, open_segment=segment, train_seconds=round(train_seconds, 1))
 
 
