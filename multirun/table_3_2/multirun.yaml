@@ -114,13 +114,13 @@ hydra:
     - hydra.mode=MULTIRUN
     task:
     - experiment=table_3_2
-    - vae=table_3_2_row2
+    - vae=table_3_2_row4
     - vae.epochs=100
     - vae.progress_bar=false
   job:
     name: gaitlab
     chdir: false
-    override_dirname: experiment=table_3_2,vae.epochs=100,vae.progress_bar=false,vae=table_3_2_row2
+    override_dirname: experiment=table_3_2,vae.epochs=100,vae.progress_bar=false,vae=table_3_2_row4
     id: ???
     num: ???
     config_name: config
@@ -151,7 +151,7 @@ hydra:
       policy: null
       experiment: table_3_2
       collect: default
-      vae: table_3_2_row2
+      vae: table_3_2_row4
       algo: ppo
       method: cpg
       env: plain
@@ -198,6 +198,7 @@ env:
     path_width_m: 2.0
     path_length_m: 16.0
     thickness_m: 0.1
+    coloring: by_kind
   reward:
     progress_weight: 10.0
     angular_weights:
@@ -255,6 +256,9 @@ cpg:
   freq_range:
   - 1.5
   - 4.0
+  duty_range:
+  - 0.5
+  - 0.95
   phase_offsets_rad:
   - 0.0
   - 4.71238898038469
@@ -409,6 +413,9 @@ bench:
   - ppo
   - sac
   - td3
+fork:
+  source: null
+  why: ''
 video:
   trial: 0
   format: mp4
@@ -446,13 +453,13 @@ collect:
   lookahead_m: 1.0
   progress_bar: true
 vae:
-  name: table_3_2_row2
+  name: table_3_2_row4
   checkpoint: models/vae/encoder.pt
   data_dir: data/vae_images
   out_dir: multirun/table_3_2/${vae.name}/seed=${seed}
   export_dir: null
   latent_dim: 16
-  output_activation: tanh
+  output_activation: sigmoid
   leaky_relu_slope: 0.01
   train_images: 448
   val_images: 64
@@ -460,7 +467,7 @@ vae:
   vflip_p: 0.5
   lr: 0.005
   batch_size: 16
-  kld_weight: 0.001
+  kld_weight: 0.00025
   epochs: 100
   grid_images: 8
   seed_offset: 0
