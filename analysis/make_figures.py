@@ -483,6 +483,9 @@ def ablation_curves(loaded: Sequence[Run], path: Path) -> Path:
                              squeeze=False, sharey=True)
     for ax, (experiment, method) in zip(axes.flat, [(e, m) for e in experiments for m in methods]):
         panel = [g for g in unique if g.method == method and g.experiment == experiment]
+        if not panel:  # this sweep has no run of this method
+            ax.set_axis_off()
+            continue
         env = envs[experiment]
         budgets = {v: sorted({g.budget for g in panel if g.variant == v}, key=ablation.budget_order) for v in variants}
         for group in panel:
@@ -500,8 +503,7 @@ def ablation_curves(loaded: Sequence[Run], path: Path) -> Path:
         ax.set_title(f"{experiment}: {collect.METHOD_LABELS.get(method, method)}, {env} environment")
         ax.set_xlabel("timesteps")
         ax.xaxis.set_major_formatter(EngFormatter(sep=""))
-        if panel:
-            ax.legend(loc="upper left", fontsize=8)
+        ax.legend(loc="upper left", fontsize=8)
         if env != "plain":  # the thesis code's curves below are its plain-env runs
             continue
         reference = THESIS_CODE_CURVES[THESIS_CODE_CURVES["method"] == method] if THESIS_CODE_CURVES is not None else None
@@ -518,9 +520,14 @@ def ablation_curves(loaded: Sequence[Run], path: Path) -> Path:
         if tries is not None and len(tries):
             ax.plot([], [], color="0.6", ls="--", lw=1.0, label="the author's other tries")
             ax.legend(loc="upper left", fontsize=7)
-    for row in axes:
-        row[0].set_ylabel("mean training episode reward (last 100)")
+    for row in axes:  # a hidden panel would take the shared y labels with it
+        shown = [ax for ax in row if ax.axison]
+        for ax in shown:
+            ax.tick_params(labelleft=True)
+        if shown:
+            shown[0].set_ylabel("mean training episode reward (last 100)")
     fig.suptitle("Ablation: training reward per variant (line: mean over seeds, band: min-max)", fontsize=12)
+    fig.tight_layout(rect=(0, 0, 1, 0.98))  # x labels clear of the next row's titles
     return _save(fig, path)
 
 
