@@ -115,8 +115,8 @@ hydra:
     - hydra.mode=MULTIRUN
     task:
     - experiment=offpolicy
-    - algo=td3
-    - seed=1
+    - algo=sac
+    - seed=0
     - train.n_workers=1
     - train.update_threads=1
     - train.progress_bar=false
@@ -124,7 +124,7 @@ hydra:
   job:
     name: gaitlab
     chdir: false
-    override_dirname: algo=td3,eval.n_workers=1,experiment=offpolicy,seed=1,train.n_workers=1,train.progress_bar=false,train.update_threads=1
+    override_dirname: algo=sac,eval.n_workers=1,experiment=offpolicy,seed=0,train.n_workers=1,train.progress_bar=false,train.update_threads=1
     id: ???
     num: ???
     config_name: config
@@ -156,7 +156,7 @@ hydra:
       experiment: offpolicy
       collect: default
       vae: default
-      algo: td3
+      algo: sac
       method: cpg_mod
       env: plain
       ppo: plain
@@ -171,7 +171,7 @@ hydra:
       hydra/output: default
   verbose: false
 task: train
-seed: 1
+seed: 0
 env:
   name: plain
   goal_m: 10.0
@@ -326,15 +326,15 @@ ppo:
   max_grad_norm: 0.5
   log_std_init: 0.0
 algo:
-  name: td3
-  dir_suffix: -td3
-  learning_rate: 0.001
-  buffer_size: 1000000
-  batch_size: 100
+  name: sac
+  dir_suffix: -sac
+  learning_rate: 0.00073
+  buffer_size: 300000
+  batch_size: 256
   learning_starts: 10000
-  tau: 0.005
+  tau: 0.02
   gamma: 0.99
-  train_freq: 125
+  train_freq: 8
   gradient_steps: -1
   transitions_per_gradient_step: 8
   net_arch:
