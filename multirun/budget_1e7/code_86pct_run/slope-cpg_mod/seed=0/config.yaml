@@ -175,7 +175,7 @@ algo:
   target_policy_noise: 0.2
   target_noise_clip: 0.5
 train:
-  total_timesteps: 5000000
+  total_timesteps: 10000000
   n_envs: 1
   vec_env: dummy
   n_workers: 1
@@ -244,6 +244,9 @@ bench:
   - ppo
   - sac
   - td3
+fork:
+  source: null
+  why: ''
 video:
   trial: 0
   format: mp4
@@ -261,7 +264,7 @@ video:
   progress_bar: true
 experiment_name: ablation_slope
 variant: code_86pct_run
-run_dir: /work/main/multirun/ablation_slope/code_86pct_run/slope-cpg_mod/seed=0
+run_dir: multirun/budget_1e7/code_86pct_run/slope-cpg_mod/seed=0
 overwrite: false
 collect:
   mode: auto

@@ -1,0 +1,7 @@
+- experiment=ablation_slope
+- ablation=code_86pct_run
+- train.total_timesteps=10000000
+- train.update_threads=1
+- train.progress_bar=false
+- seed=0
+- run_dir='multirun/budget_1e7/code_86pct_run/slope-cpg_mod/seed=0'
