@@ -135,6 +135,14 @@ def test_the_ppo_86pct_run_row_is_table_4_7s_env_with_only_the_86pct_files_ppo_v
     assert row.train.total_timesteps == 5_000_000 == table.train.total_timesteps and row.train.n_envs == 1
 
 
+def test_the_blind_86pct_row_differs_from_code_86pct_run_only_in_vision():
+    blind = load_config(["experiment=ablation_slope", "ablation=code_86pct_run_blind"])
+    seeing = load_config(["experiment=ablation_slope", "ablation=code_86pct_run"])
+    assert blind.variant == "code_86pct_run_blind" and blind.env.vision is False and seeing.env.vision is True
+    assert blind.env == dataclasses.replace(seeing.env, vision=False)
+    assert (blind.ppo, blind.sim, blind.cpg, blind.train) == (seeing.ppo, seeing.sim, seeing.cpg, seeing.train)
+
+
 def test_the_code_env_mod_row_is_the_thesis_codes_plain_cpg_mod_env():
     cfg = load_config(["experiment=ablation_cpg", "ablation=code_env_mod", "method=cpg_mod"])
     assert cfg.env.corridor_half_width_m == 0.5 and cfg.env.start_pose == "stand"  # laikago_mod_plain.is_done / reset
