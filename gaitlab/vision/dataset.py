@@ -13,7 +13,8 @@ out of view (checked in the tests), so frames match the env's pixel for pixel.
 Output (``collect.out_dir``): ``00000.png`` ... (128x128 RGB) and ``index.csv`` with one row per
 image: file, seed, path (index of the path), path_seed, base pose, eye position, terrain kind
 under the base and ``lookahead_m`` ahead of the eye, and the distance to the next kind change.
-``camera.json`` records the camera settings the env must match.
+``camera.json`` records the camera settings the env must match, ``scene.json`` the path's
+``env.terrain.coloring`` (a dataset without it predates the switch: ``by_kind``).
 
 Loading (:func:`load_images`, :func:`to_model_input`) is the one pipeline both VAE training and
 the env's encoder use: RGB uint8 (H, W, 3) -> float32 (3, H, W) scaled to the VAE's output range.
@@ -37,6 +38,9 @@ from gaitlab.sim import camera, terrain, world
 
 INDEX_NAME = "index.csv"
 CAMERA_NAME = "camera.json"
+SCENE_NAME = "scene.json"
+LEGACY_COLORING = "by_kind"
+"""The coloring of every dataset and checkpoint made before ``env.terrain.coloring`` existed."""
 INDEX_COLUMNS = (
     "file", "seed", "path", "path_seed",
     "base_x_m", "base_y_m", "base_z_m", "roll_deg", "pitch_deg", "yaw_deg",
@@ -170,6 +174,21 @@ def path_seed_for(seed: int, path: int) -> int:
     return int(np.random.SeedSequence([seed, path]).generate_state(1)[0])
 
 
+def write_recorded_setup(out: Path, cfg: Config) -> None:
+    """Record beside the images what their look depends on: the camera and the path's coloring."""
+    (out / CAMERA_NAME).write_text(json.dumps(dataclasses.asdict(cfg.env.camera), indent=2) + "\n")
+    (out / SCENE_NAME).write_text(json.dumps({"coloring": cfg.env.terrain.coloring}, indent=2) + "\n")
+
+
+def recorded_setup(data_dir: str | Path) -> dict[str, Any]:
+    """``{"camera": dict | None, "coloring": str}`` recorded in ``data_dir`` (see :func:`write_recorded_setup`)."""
+    root = resolve(data_dir)
+    camera_json, scene_json = root / CAMERA_NAME, root / SCENE_NAME
+    scene = json.loads(scene_json.read_text()) if scene_json.is_file() else {}
+    return {"camera": json.loads(camera_json.read_text()) if camera_json.is_file() else None,
+            "coloring": str(scene.get("coloring", LEGACY_COLORING))}
+
+
 def _prepare_out_dir(out: Path, overwrite: bool) -> None:
     if (out / INDEX_NAME).exists() and not overwrite:
         raise ConfigError(
@@ -226,7 +245,7 @@ def collect(cfg: Config) -> dict[str, object]:
         writer = csv.DictWriter(handle, fieldnames=INDEX_COLUMNS)
         writer.writeheader()
         writer.writerows(rows)
-    (out / CAMERA_NAME).write_text(json.dumps(dataclasses.asdict(cam), indent=2) + "\n")
+    write_recorded_setup(out, cfg)
     kinds = [str(r["kind_ahead"]) for r in rows]
     return {
         "out_dir": str(out),

@@ -12,8 +12,9 @@ The checkpoint (``vae.checkpoint``; relative paths resolve against the repositor
 read once per process with ``torch.load(weights_only=True)``, and the encoder is prepared
 for single-image CPU inference by :func:`for_inference` (BatchNorm folded into the convs,
 channels-last layout: the same mu to float rounding, about 1.3x faster on one thread).
-A missing or unreadable file, a latent size other than ``env.latent_dim`` or a camera
-other than the one its images were taken with is a :class:`~gaitlab.config.ConfigError` naming ``vae.checkpoint`` at start.
+A missing or unreadable file, a latent size other than ``env.latent_dim``, or a camera or path
+coloring other than the ones its images were taken with (``meta``; a checkpoint without a coloring
+predates the switch: ``by_kind``) is a :class:`~gaitlab.config.ConfigError` naming ``vae.checkpoint`` at start.
 """
 
 from __future__ import annotations
@@ -100,6 +101,14 @@ class VisionLatent:
             raise ConfigError(
                 f"vae.checkpoint: {self.checkpoint} was trained on images from camera {trained_camera}, "
                 f"but env.camera is {dataclasses.asdict(cfg.env.camera)}; use the same camera or retrain"
+            )
+        trained_coloring = (self.header.get("meta") or {}).get("coloring", dataset.LEGACY_COLORING)
+        if trained_coloring != cfg.env.terrain.coloring:
+            raise ConfigError(
+                f"vae.checkpoint: {self.checkpoint} was trained on images of a path colored {trained_coloring!r}, "
+                f"but env.terrain.coloring is {cfg.env.terrain.coloring!r}; collect images with it "
+                f"(task=collect env.terrain.coloring={cfg.env.terrain.coloring}) and retrain (task=vae), "
+                "then point vae.checkpoint at the new encoder.pt"
             )
         self.output_activation = str(self.header["output_activation"])
         self.last_frame: Optional[np.ndarray] = None

@@ -10,8 +10,6 @@ current view (PNG + a row appended to ``index.csv``, same format as the automati
 from __future__ import annotations
 
 import csv
-import dataclasses
-import json
 import math
 import time
 
@@ -83,5 +81,5 @@ def run_gui(cfg: Config) -> dict[str, object]:
     finally:
         if p.isConnected(client):
             p.disconnect(client)
-    (out / dataset.CAMERA_NAME).write_text(json.dumps(dataclasses.asdict(cfg.env.camera), indent=2) + "\n")
+    dataset.write_recorded_setup(out, cfg)
     return {"out_dir": str(out), "saved": saved, "images": len(rows)}

@@ -157,9 +157,8 @@ def train_vae(cfg: Config) -> dict[str, Any]:
     model = VAE(vcfg.latent_dim, vcfg.output_activation, vcfg.leaky_relu_slope)
     optimizer = make_optimizer(model, vcfg)
     (out / "config.yaml").write_text(to_yaml(cfg))
-    camera_json = dataset.resolve(vcfg.data_dir) / dataset.CAMERA_NAME
-    camera = json.loads(camera_json.read_text()) if camera_json.is_file() else None
-    meta_base = {"data_dir": str(vcfg.data_dir), "seed": seed, "camera": camera, "kld_weight": vcfg.kld_weight,
+    meta_base = {"data_dir": str(vcfg.data_dir), "seed": seed, **dataset.recorded_setup(vcfg.data_dir),
+                 "kld_weight": vcfg.kld_weight,
                  "lr": vcfg.lr, "batch_size": vcfg.batch_size}
 
     from tqdm import tqdm

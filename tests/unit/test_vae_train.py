@@ -82,7 +82,7 @@ def test_run_writes_checkpoints_grid_and_exports(tiny_dataset, tmp_path):
     data = load_checkpoint(str(export / "encoder.pt"))
     assert data["parts"] == "encoder" and data["output_activation"] == "sigmoid"
     assert data["meta"]["best_epoch"] == metrics["epoch"]
-    assert data["meta"]["camera"]["width_px"] == 128
+    assert data["meta"]["camera"]["width_px"] == 128 and data["meta"]["coloring"] == "by_kind"
     grid = dataset.read_png(run / "reconstructions.png")
     assert grid.shape == (2 * 128 + 4, 2 * 128 + 4, 3)  # two (input | reconstruction) rows
     assert json.loads((run / "metrics.json").read_text())["epochs"] == 2

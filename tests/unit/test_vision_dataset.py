@@ -33,6 +33,14 @@ def test_collects_pngs_and_an_index_with_pose_seed_and_terrain_ahead(tmp_path):
     assert images.shape == (6, 128, 128, 3) and images.dtype == np.uint8
     camera = json.loads((tmp_path / "a" / dataset.CAMERA_NAME).read_text())
     assert camera["fov_deg"] == 90.0 and camera["forward_offset_m"] == 0.2
+    assert dataset.recorded_setup(tmp_path / "a") == {"camera": camera, "coloring": "by_kind"}
+
+
+def test_the_path_coloring_is_recorded_and_a_dataset_without_the_record_is_by_kind(tmp_path):
+    _collect(tmp_path / "u", "env.terrain.coloring=uniform")
+    assert dataset.recorded_setup(tmp_path / "u")["coloring"] == "uniform"
+    (tmp_path / "u" / dataset.SCENE_NAME).unlink()  # as in datasets collected before the switch
+    assert dataset.recorded_setup(tmp_path / "u")["coloring"] == "by_kind"
 
 
 def test_same_seed_gives_the_same_dataset_and_another_seed_another(tmp_path):

@@ -20,11 +20,11 @@ torch.set_num_threads(1)
 DIMS = {"direct": 28, "cpg": 36, "cpg_mod": 36}  # Table 4.1 with the 16-d latent
 
 
-def _save(path, latent_dim=16, camera_cfg=None, parts="encoder"):
+def _save(path, latent_dim=16, camera_cfg=None, parts="encoder", **meta):
     torch.manual_seed(0)
     model = VAE(latent_dim=latent_dim).eval()
     cam = dataclasses.asdict(camera_cfg or CameraConfig())
-    torch.save(checkpoint_dict(model, parts=parts, meta={"camera": cam}), path)
+    torch.save(checkpoint_dict(model, parts=parts, meta={"camera": cam, **meta}), path)
     return path
 
 
@@ -115,6 +115,16 @@ def test_latent_size_other_than_env_latent_dim_is_a_config_error(tmp_path):
 def test_camera_other_than_the_training_camera_is_a_config_error(checkpoint):
     with pytest.raises(ConfigError, match=r"vae\.checkpoint: .*env\.camera"):
         latent_source_for(load_config(["env=slope", *_vision(checkpoint, "env.camera.fov_deg=60")]))
+
+
+def test_path_coloring_other_than_the_training_images_is_a_config_error(checkpoint, tmp_path):
+    # a checkpoint without a recorded coloring predates env.terrain.coloring: its images were by_kind
+    with pytest.raises(ConfigError, match=r"vae\.checkpoint: .*'by_kind'.*env\.terrain\.coloring is 'uniform'.*task=collect"):
+        latent_source_for(load_config(["env=slope", *_vision(checkpoint, "env.terrain.coloring=uniform")]))
+    uniform = _save(tmp_path / "uniform.pt", coloring="uniform")
+    assert latent_source_for(load_config(["env=slope", *_vision(uniform, "env.terrain.coloring=uniform")])) is not None
+    with pytest.raises(ConfigError, match=r"'uniform'.*env\.terrain\.coloring is 'by_kind'"):
+        latent_source_for(load_config(["env=slope", *_vision(uniform)]))
 
 
 def test_full_checkpoint_also_feeds_the_env(tmp_path):
