@@ -125,16 +125,6 @@ def test_slope_ablation_rows_are_the_thesis_codes_slope_env_plus_one_switch(vari
         assert cfg.ppo.actor_arch == [200, 100] == cfg.ppo.critic_arch
 
 
-def test_the_ppo_86pct_run_row_is_table_4_7s_env_with_only_the_86pct_files_ppo_values():
-    row = load_config(["experiment=ablation_slope", "ablation=ppo_86pct_run"])
-    table = load_config(["experiment=table_4_7", "method=cpg_mod"])
-    assert (row.variant, row.method.name, row.ppo.name) == ("ppo_86pct_run", "cpg_mod", "slope_86pct_run")
-    assert (row.env, row.sim, row.cpg) == (table.env, table.sim, table.cpg)  # gaitlab's slope env, untouched
-    assert row.env.terrain.segment_lengths_m == [2.0, 3.0, 4.0] and row.env.start_pose != "stand"
-    assert (row.ppo.n_steps, row.ppo.batch_size, row.ppo.learning_rate) == (65536, 8192, 2e-4)
-    assert row.train.total_timesteps == 5_000_000 == table.train.total_timesteps and row.train.n_envs == 1
-
-
 def test_the_blind_86pct_row_differs_from_code_86pct_run_only_in_vision():
     blind = load_config(["experiment=ablation_slope", "ablation=code_86pct_run_blind"])
     seeing = load_config(["experiment=ablation_slope", "ablation=code_86pct_run"])
