@@ -1,0 +1,5 @@
+- seed=0
+- experiment=ablation_slope
+- ablation=code_env_slope
+- train.update_threads=1
+- train.progress_bar=False
