@@ -125,6 +125,35 @@ def test_slope_ablation_rows_are_the_thesis_codes_slope_env_plus_one_switch(vari
         assert cfg.ppo.actor_arch == [200, 100] == cfg.ppo.critic_arch
 
 
+@pytest.mark.parametrize("switch, section, field, gaitlab_value", [
+    ("stand", "env", "start_pose", "pattern"),
+    ("abduction_free", "sim", "hold_abduction", True),
+    ("rates_world", "env", "angular_rate_frame", "body"),
+    ("time_limit_terminal", "env", "time_limit_terminal", False),
+])
+def test_each_slope_screen_row_puts_back_one_gaitlab_default_into_code_env_slope(switch, section, field, gaitlab_value):
+    row = load_config(["experiment=ablation_slope_screen", f"ablation=code_env_slope_minus_{switch}"])
+    code = load_config(["experiment=ablation_slope_screen", "ablation=code_env_slope"])
+    gaitlab = load_config(["experiment=table_4_7", "method=cpg_mod"])
+    assert row.variant == f"code_env_slope_minus_{switch}" and row.experiment_name == "ablation_slope_screen"
+    assert row.train.total_timesteps == 1_500_000 and row.env.vision and row.ppo == code.ppo == gaitlab.ppo
+    assert getattr(getattr(row, section), field) == gaitlab_value == getattr(getattr(gaitlab, section), field)
+    assert getattr(getattr(code, section), field) != gaitlab_value
+    restored = dataclasses.replace(getattr(code, section), **{field: gaitlab_value})
+    assert getattr(row, section) == restored  # the one switch, nothing else
+    other = "sim" if section == "env" else "env"
+    assert getattr(row, other) == getattr(code, other)
+
+
+def test_the_slope_screen_segments_row_restores_the_thesis_texts_2_3_4_m():
+    row = load_config(["experiment=ablation_slope_screen", "ablation=code_env_slope_minus_segments_2_3"])
+    code = load_config(["experiment=ablation_slope_screen", "ablation=code_env_slope"])
+    assert row.env.terrain.segment_lengths_m == [2.0, 3.0, 4.0] and code.env.terrain.segment_lengths_m == [2.0, 3.0]
+    assert row.env == dataclasses.replace(code.env, terrain=dataclasses.replace(code.env.terrain,
+                                                                                segment_lengths_m=[2.0, 3.0, 4.0]))
+    assert row.sim == code.sim and row.eval.episodes == 10 and row.eval.deterministic is False
+
+
 def test_the_blind_86pct_row_differs_from_code_86pct_run_only_in_vision():
     blind = load_config(["experiment=ablation_slope", "ablation=code_86pct_run_blind"])
     seeing = load_config(["experiment=ablation_slope", "ablation=code_86pct_run"])
