@@ -31,7 +31,7 @@ from matplotlib.ticker import EngFormatter, MaxNLocator  # noqa: E402
 if __package__ in (None, ""):  # run as a script: make `analysis` importable
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from analysis import ablation, collect  # noqa: E402
+from analysis import ablation, collect, slope_screen  # noqa: E402
 from analysis.collect import Group, Run  # noqa: E402
 from gaitlab import cpg  # noqa: E402  (pure numpy, no simulator: allowed in analysis/, DESIGN §1)
 from gaitlab import runs  # noqa: E402
@@ -459,7 +459,35 @@ FIGURES: dict[str, FigureFn] = {
     "fig_4_10": lambda d, p: final_position_histograms(d.evaluated, "table_4_7", "4.10", p),
     "fig_ablation": lambda d, p: ablation_curves(d.loaded, p),
     "fig_algorithms": lambda d, p: algorithm_curves(d.trained, p),
+    "fig_slope_screen": lambda d, p: slope_screen_curves(d.loaded, p),
 }
+
+
+def slope_screen_curves(loaded: Sequence[Run], path: Path) -> Path:
+    """How far down the slope path the training episodes got, per row of the slope env screen:
+    mean final x per 100k timesteps, beside the two references cut to the screen's budget."""
+    curves = slope_screen.screen_curves(loaded)
+    if not curves:
+        raise Skip("no finished slope screen runs; produce them with: "
+                   "python -m gaitlab --multirun experiment=ablation_slope_screen seed=0")
+    fig, ax = plt.subplots(figsize=(9.5, 5.2))
+    rows = [label for label in curves if not label.startswith(("code_env_slope (", "Table 4.7 ("))]
+    colors = {label: plt.get_cmap("tab10")(i % 10) for i, label in enumerate(sorted(rows))}
+    for label, curve in sorted(curves.items()):
+        reference = label not in colors
+        style = ({"color": "black", "lw": 2.4} if label.startswith("code_env_slope (") else
+                 {"color": "0.45", "lw": 2.4, "ls": "--"} if reference else {"color": colors[label], "lw": 1.6})
+        name = (label.replace("code_env_slope (", "code_env_slope: all five switches (") if label.startswith("code_env_slope (")
+                else label.replace("Table 4.7 (", "Table 4.7's run: none of them (") if reference
+                else label.replace("code_env_slope_minus_", "minus "))
+        ax.plot(curve["from_timesteps"] + slope_screen.CURVE_BUCKET_STEPS / 2, curve["mean_final_x_m"], label=name,
+                **style)
+    ax.set_xlabel("timesteps")
+    ax.xaxis.set_major_formatter(EngFormatter(sep=""))
+    ax.set_ylabel("mean final x of training episodes [m]")
+    ax.set_title("Slope env screen: code_env_slope with one switch put back (per 100k timesteps)")
+    ax.legend(loc="upper left", fontsize=8)
+    return _save(fig, path)
 
 
 def ablation_curves(loaded: Sequence[Run], path: Path) -> Path:

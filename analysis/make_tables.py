@@ -30,8 +30,9 @@ Sample efficiency (the thesis argues it but never tabulates it), per seed:
 ``algorithms.py`` compares algorithms (when a table and method has runs of two or more),
 ``gaits.py`` tabulates the gait of every evaluated CPG policy (speed, drift, CPG parameters and
 which sit on a bound), ``terrain_gaits.py`` how it differs between platforms and ramps, and ``falls.py`` says where failed slope trials end (``--fall-margin``);
-``training_episodes.py`` buckets each slope run's training episodes by timestep (``--episode-bucket``);
-their notes say how.
+``training_episodes.py`` buckets each slope run's training episodes by timestep (``--episode-bucket``),
+and ``slope_screen.py`` sets each leave-one-out row of ``experiment=ablation_slope_screen`` between
+code_env_slope's run and Table 4.7's, cut to the screen's budget; their notes say how.
 """
 
 from __future__ import annotations
@@ -47,8 +48,8 @@ import pandas as pd
 if __package__ in (None, ""):  # run as a script: make `analysis` importable
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from analysis import (ablation, algorithms, collect, falls, gaits, pairs, robustness, terrain_gaits,  # noqa: E402
-                      training_episodes)
+from analysis import (ablation, algorithms, collect, falls, gaits, pairs, robustness, slope_screen,  # noqa: E402
+                      terrain_gaits, training_episodes)
 from analysis.collect import Group, TableSpec  # noqa: E402
 from analysis.formatting import (  # noqa: E402
     fmt, fmt_ci, fmt_int, fmt_range, fmt_success, markdown_table, provenance, seeds_text, several_algorithms,
@@ -467,6 +468,12 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
     if rows:
         markdown = falls.falls_markdown(rows)
         write(out, "falls_by_terrain", markdown, rows)
+        sections.append(markdown)
+
+    rows = slope_screen.screen_rows(loaded)
+    if rows:
+        markdown = slope_screen.screen_markdown(rows)
+        write(out, "slope_screen", markdown, rows)
         sections.append(markdown)
 
     rows = training_episodes.episode_rows(loaded, episode_bucket)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -18,7 +19,8 @@ import pandas as pd
 import pytest
 import yaml
 
-from analysis import ablation, collect, falls, make_figures, make_tables, pairs, robustness, training_episodes
+from analysis import (ablation, collect, falls, make_figures, make_tables, pairs, robustness, slope_screen,
+                      training_episodes)
 
 REPO = Path(__file__).resolve().parents[2]
 FIXTURE = REPO / "tests" / "fixtures" / "analysis"
@@ -55,6 +57,7 @@ def test_every_figure_is_drawn_from_the_fixture(tmp_path):
     made = make_figures.make_figures([RUNS], tmp_path)
     assert set(made) == set(make_figures.FIGURES)
     assert made.pop("fig_algorithms") is None  # the fixture is PPO only (drawn from ppo_and_sac below)
+    assert made.pop("fig_slope_screen") is None  # no screen runs in the fixture (drawn from slope_screen_runs below)
     missing = [name for name, path in made.items() if path is None]
     assert not missing, f"figures skipped on the fixture: {missing}"
     for name, path in made.items():
@@ -572,3 +575,63 @@ def test_table_3_2_gains_the_latent_probe_of_the_rows_that_were_probed(tmp_path)
     assert "| 85.0 % (59.4 %) |" in markdown and "| not run |" in markdown
     # without any probe the column is left out (the golden table above)
     assert "Latent probe" not in (EXPECTED / "table_3_2.md").read_text()
+
+
+def _slope_copy(target: Path, edits: dict, monitor: str, timesteps: int) -> Path:
+    """Table 4.7's fixture run relabelled by ``edits`` (dotted config keys), with hand-written
+    training episodes and trained timesteps."""
+    run = _copy_run("table_4_7/slope-cpg_mod/seed=0", target)
+    for dotted, value in edits.items():
+        _edit_config(run, dotted, value)
+    _write(run / "train" / "monitor.csv", MONITOR_HEADER + monitor)
+    meta = json.loads((run / "meta.json").read_text())
+    (run / "meta.json").write_text(json.dumps({**meta, "timesteps_done": timesteps}))
+    return run
+
+
+@pytest.fixture
+def slope_screen_runs(tmp_path: Path) -> Path:
+    """A screen row (budget 4,000) beside code_env_slope's and Table 4.7's longer runs of its seed."""
+    bundle = {"experiment_name": "ablation_slope", "variant": "code_env_slope", "env.start_pose": "stand",
+              "env.time_limit_terminal": True}
+    _slope_copy(tmp_path / "table_4_7" / "slope-cpg_mod" / "seed=0", {"env.start_pose": "pattern"},
+                "1,100,1.0,1000,0.5,False,True\n2,100,2.0,3000,1.0,False,False\n3,100,3.0,3500,2.0,False,True\n"
+                "9,100,4.0,6000,9.0,False,False\n", timesteps=10_000)
+    _slope_copy(tmp_path / "ablation_slope" / "code_env_slope" / "slope-cpg_mod" / "seed=0", bundle,
+                "4,100,1.0,1500,0.2,False,True\n5,100,2.0,2500,4.0,False,False\n6,100,3.0,3900,10.5,True,False\n"
+                "7,100,4.0,4100,0.1,False,True\n", timesteps=10_000)
+    _slope_copy(tmp_path / "ablation_slope_screen" / "code_env_slope_minus_stand" / "slope-cpg_mod" / "seed=0",
+                {**bundle, "experiment_name": "ablation_slope_screen", "variant": "code_env_slope_minus_stand",
+                 "env.start_pose": "pattern", "train.total_timesteps": 4000},
+                "8,100,1.0,2100,3.0,False,True\n10,100,2.0,3999,2.0,False,False\n", timesteps=4000)
+    return tmp_path
+
+
+def test_slope_screen_rows_sit_between_the_bundle_and_gaitlabs_run_cut_to_the_screens_budget(slope_screen_runs):
+    rows = slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000)
+    assert [r["row"] for r in rows] == ["all five switches (code_env_slope)", "none (Table 4.7's run)",
+                                        "code_env_slope_minus_stand"]
+    bundle, gaitlab, row = rows
+    # episodes ending in (2000, 4000]: bundle 4.0 and 10.5 m; gaitlab 1.0 and 2.0 m (6,000 is past the budget)
+    assert (bundle["episodes"], bundle["mean_final_x_m"], bundle["reached_goal_share"]) == (2, 7.25, 0.5)
+    assert (gaitlab["episodes"], gaitlab["mean_final_x_m"], gaitlab["fell_share"]) == (2, 1.5, 0.5)
+    assert (row["episodes"], row["mean_final_x_m"], row["max_final_x_m"], row["mean_return"]) == (2, 2.5, 3.0, 9.0)
+    assert row["kept"] == pytest.approx((2.5 - 1.5) / (7.25 - 1.5)) and (bundle["kept"], gaitlab["kept"]) == (1.0, 0.0)
+    assert row["restores"] == "env.start_pose=pattern"  # the one switch put back; the budget is not a difference
+    assert row["eval_trials"] > 0 and bundle["eval_trials"] == 0  # references were evaluated at another budget
+    markdown = slope_screen.screen_markdown(rows)
+    assert "| code_env_slope_minus_stand | env.start_pose=pattern | 0 | 2 | 2.50 | 0.17 | 3.00 | 0 % | 50 % | 9 |" in markdown
+    with pytest.raises(ValueError, match="window"):
+        slope_screen.screen_rows([], window=0)
+
+
+def test_slope_screen_is_a_table_and_a_figure_and_a_missing_gap_gives_no_kept_share(slope_screen_runs, tmp_path):
+    out = tmp_path / "out"
+    make_tables.main([str(slope_screen_runs), "--out", str(out)])
+    assert list(pd.read_csv(out / "slope_screen.csv")["row"])[-1] == "code_env_slope_minus_stand"
+    made = make_figures.make_figures([slope_screen_runs], out, only=["fig_slope_screen"])
+    assert made["fig_slope_screen"].stat().st_size > 5000
+    curves = slope_screen.screen_curves(collect.load_runs([slope_screen_runs]), bucket_steps=2000)
+    assert curves["code_env_slope (seed 0)"]["mean_final_x_m"].tolist() == [0.2, 7.25]  # 4,100 is past the budget
+    assert curves["Table 4.7 (seed 0)"]["from_timesteps"].tolist() == [0, 2000]
+    assert math.isnan(slope_screen.kept_share(2.0, 1.0, 1.0)) and math.isnan(slope_screen.kept_share(2.0, 1.0, 3.0))

@@ -1,0 +1,188 @@
+"""The slope env screen (``experiment=ablation_slope_screen``): which switch of code_env_slope matters?
+
+Each screen row is ``ablation=code_env_slope`` with one of its five env switches put back to
+gaitlab's default, trained for a short budget. Its two references are longer runs of the same
+seed cut to that budget: ``ablation_slope/code_env_slope`` (all five switches) and Table 4.7's
+own run (none of them). With a constant learning rate and clip range a run's first N steps do
+not depend on its total budget, so the cut runs are what the references would have done.
+
+The measurement is the training episodes of the budget's last window: how far down the path
+the base got, how often it fell, how often it reached 10 m. "Kept" places a row between the two
+references on mean final x: 1 is as far as the whole bundle, 0 as far as gaitlab's defaults, so
+a switch whose row keeps little is one the bundle needs.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Optional, Sequence
+
+import pandas as pd
+
+from analysis import collect
+from analysis.collect import Run
+from analysis.formatting import fmt, fmt_int, markdown_table
+from gaitlab import runs
+
+SCREEN_EXPERIMENT = "ablation_slope_screen"
+BUNDLE = ("ablation_slope", "code_env_slope")  # (experiment_name, variant): all five switches
+GAITLAB = ("table_4_7", "default")  # none of them
+WINDOW_STEPS = 500_000
+CURVE_BUCKET_STEPS = 100_000
+
+
+def _training_runs(loaded: Sequence[Run]) -> list[Run]:
+    """Each slope training run once (its main evaluation's entry) that has a monitor file."""
+    kept = {run.root: run for run in loaded
+            if run.task == "train" and run.evaluation is None and run.get("env.name") == "slope"
+            and runs.RunPaths(run.root).monitor.exists()}
+    return sorted(kept.values(), key=lambda run: run.name)
+
+
+def _is(run: Run, experiment_variant: tuple[str, str]) -> bool:
+    return (run.get("experiment_name"), run.get("variant", "default")) == experiment_variant
+
+
+def _reference(candidates: Sequence[Run], like: Run, which: tuple[str, str], budget: int) -> Optional[Run]:
+    """The run of ``which`` with ``like``'s method, seed and algorithm trained at least ``budget`` steps,
+    found under its own sweep directory first (a fork elsewhere is a second choice)."""
+    matches = [run for run in candidates if _is(run, which) and run.seed == like.seed
+               and run.get("method.name") == like.get("method.name") and run.algo == like.algo
+               and (run.timesteps or 0) >= budget and not (run.meta.get("copied_from") or {})]
+    matches.sort(key=lambda run: (not run.name.startswith(f"{which[0]}/"), run.name))
+    return matches[0] if matches else None
+
+
+def episodes_until(run: Run, budget: int) -> pd.DataFrame:
+    """The run's training episodes that ended by ``budget`` timesteps."""
+    episodes = runs.load_monitor(run.root)
+    return episodes[episodes["timesteps"] <= budget]
+
+
+def window_numbers(episodes: pd.DataFrame, budget: int, window: int) -> dict[str, float]:
+    """Count, mean and farthest final x, goal and fall shares, mean return of the episodes that ended
+    in the last ``window`` timesteps before ``budget``."""
+    last = episodes[episodes["timesteps"] > budget - window]
+    if last.empty:
+        return {"episodes": 0, "mean_final_x_m": math.nan, "max_final_x_m": math.nan,
+                "reached_goal_share": math.nan, "fell_share": math.nan, "mean_return": math.nan}
+    return {"episodes": int(len(last)), "mean_final_x_m": float(last["x_m"].mean()),
+            "max_final_x_m": float(last["x_m"].max()),
+            "reached_goal_share": float(last["reached_goal"].astype(bool).mean()),
+            "fell_share": float(last["fell"].astype(bool).mean()), "mean_return": float(last["r"].mean())}
+
+
+def restored_keys(row: Run, bundle: Optional[Run]) -> str:
+    """``key=value`` for each training key in which a screen row differs from the bundle's run
+    (the budget aside): the switch it puts back."""
+    if bundle is None:
+        return "?"
+    mine = collect.comparable_config(row, ("eval",))
+    theirs = collect.comparable_config(bundle, ("eval",))
+    keys = sorted(k for k in set(mine) | set(theirs) if k != "train.total_timesteps" and mine.get(k) != theirs.get(k))
+    return ", ".join(f"{k}={collect._format_value(mine.get(k))}" for k in keys) or "nothing"
+
+
+NO_EVALUATION = {"eval_policy": "", "eval_successes": 0, "eval_trials": 0, "eval_mean_final_x_m": math.nan}
+
+
+def _evaluation(run: Run) -> dict[str, Any]:
+    """Success and mean final x of the run's main evaluation (NO_EVALUATION without one)."""
+    if not runs.RunPaths(run.root).trials.exists():
+        return dict(NO_EVALUATION)
+    trials = run.trials()
+    return {"eval_policy": run.policy, "eval_successes": int(trials["reached_goal"].astype(bool).sum()),
+            "eval_trials": int(len(trials)), "eval_mean_final_x_m": float(trials["final_x_m"].mean())}
+
+
+def _row(run: Run, role: str, budget: int, window: int, restores: str, evaluated: bool) -> dict[str, Any]:
+    numbers = window_numbers(episodes_until(run, budget), budget, window)
+    row = {"row": role, "run": run.name, "method": run.get("method.name"), "seed": run.seed, "restores": restores,
+           "budget": budget, "window_from": budget - window, **numbers, "commit": run.commit}
+    return {**row, **(_evaluation(run) if evaluated else NO_EVALUATION)}
+
+
+def kept_share(x: float, bundle_x: float, gaitlab_x: float) -> float:
+    """Where ``x`` lies from gaitlab's defaults (0) to the whole bundle (1); NaN without a gap."""
+    gap = bundle_x - gaitlab_x
+    if not all(math.isfinite(v) for v in (x, bundle_x, gaitlab_x)) or gap <= 0:
+        return math.nan
+    return (x - gaitlab_x) / gap
+
+
+def screen_rows(loaded: Sequence[Run], window: int = WINDOW_STEPS) -> list[dict[str, Any]]:
+    """Per (method, seed) of the screen: the bundle's and gaitlab's references cut to the screen's
+    budget, then one row per screen variant."""
+    if window < 1:
+        raise ValueError(f"window must be a positive number of timesteps, not {window}")
+    candidates = _training_runs(loaded)
+    screen = [run for run in candidates if run.get("experiment_name") == SCREEN_EXPERIMENT]
+    rows: list[dict[str, Any]] = []
+    for key in sorted({(str(run.get("method.name")), run.seed, run.algo) for run in screen}):
+        members = [run for run in screen if (str(run.get("method.name")), run.seed, run.algo) == key]
+        budget = max(int(run.get("train.total_timesteps")) for run in members)
+        bundle = _reference(candidates, members[0], BUNDLE, budget)
+        gaitlab = _reference(candidates, members[0], GAITLAB, budget)
+        group = []
+        if bundle is not None:
+            group.append(_row(bundle, "all five switches (code_env_slope)", budget, window, "—", False))
+        if gaitlab is not None:
+            group.append(_row(gaitlab, "none (Table 4.7's run)", budget, window, "all five", False))
+        for run in sorted(members, key=lambda r: str(r.get("variant"))):
+            group.append(_row(run, str(run.get("variant")), budget, window, restored_keys(run, bundle), True))
+        bundle_x = group[0]["mean_final_x_m"] if bundle is not None else math.nan
+        gaitlab_x = group[1 if bundle is not None else 0]["mean_final_x_m"] if gaitlab is not None else math.nan
+        for row in group:
+            row["kept"] = kept_share(row["mean_final_x_m"], bundle_x, gaitlab_x)
+        rows += group
+    return rows
+
+
+def screen_markdown(rows: Sequence[dict[str, Any]]) -> str:
+    """Markdown of :func:`screen_rows`."""
+    headers = ["Row", "Switch put back (vs code_env_slope)", "Seed", "Episodes", "Mean final x [m]", "Kept",
+               "Farthest [m]", "Reached 10 m", "Fell", "Mean return", "Evaluation (sampled)"]
+    body = []
+    for r in rows:
+        evaluation = (f"{r['eval_successes']}/{r['eval_trials']}, {fmt(r['eval_mean_final_x_m'])} m"
+                      if r["eval_trials"] else "—")
+        body.append([r["row"], r["restores"], str(r["seed"]), fmt_int(r["episodes"]), fmt(r["mean_final_x_m"]),
+                     fmt(r["kept"]), fmt(r["max_final_x_m"]), f"{100 * r['reached_goal_share']:.0f} %",
+                     f"{100 * r['fell_share']:.0f} %", fmt_int(r["mean_return"]), evaluation])
+    window = (rows[0]["budget"] - rows[0]["window_from"]) if rows else WINDOW_STEPS
+    budget = rows[0]["budget"] if rows else 0
+    note = (f"Training episodes (train/monitor.csv) that ended in the last {window:,} of the screen's {budget:,} "
+            f"timesteps; the two references are longer runs of the same seed cut to that budget (a constant "
+            f"learning rate makes their first steps independent of their length). Kept: mean final x placed from "
+            f"Table 4.7's run (0) to code_env_slope's (1); a row that keeps little names a switch the bundle needs. "
+            f"Evaluation: the screen's own {rows[-1]['eval_trials'] if rows else 10} sampled trials of its best "
+            f"model (references: see their own tables, evaluated at their full budget).")
+    return "\n\n".join(["### Slope env screen: code_env_slope with one switch put back", markdown_table(headers, body),
+                        note])
+
+
+def screen_curves(loaded: Sequence[Run], bucket_steps: int = CURVE_BUCKET_STEPS) -> dict[str, pd.DataFrame]:
+    """Per screen row label, mean final x of its training episodes per ``bucket_steps`` up to the
+    screen's budget (columns from_timesteps, mean_final_x_m), references included."""
+    curves: dict[str, pd.DataFrame] = {}
+    candidates = _training_runs(loaded)
+    screen = [run for run in candidates if run.get("experiment_name") == SCREEN_EXPERIMENT]
+    for run in screen:
+        budget = int(run.get("train.total_timesteps"))
+        labelled = [(f"{run.get('variant')} (seed {run.seed})", run)]
+        for which, label in ((BUNDLE, "code_env_slope"), (GAITLAB, "Table 4.7")):
+            reference = _reference(candidates, run, which, budget)
+            if reference is not None:
+                labelled.append((f"{label} (seed {reference.seed})", reference))
+        for label, member in labelled:
+            if label in curves:
+                continue
+            episodes = episodes_until(member, budget).copy()
+            episodes["from_timesteps"] = (episodes["timesteps"] // bucket_steps) * bucket_steps
+            curves[label] = (episodes.groupby("from_timesteps", as_index=False)["x_m"].mean()
+                             .rename(columns={"x_m": "mean_final_x_m"}))
+    return curves
+
+
+__all__ = ["SCREEN_EXPERIMENT", "WINDOW_STEPS", "kept_share", "screen_curves", "screen_markdown", "screen_rows",
+           "window_numbers"]
