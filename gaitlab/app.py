@@ -74,9 +74,19 @@ def _own_evaluation_differences(cfg: Config, root: Path) -> list[str]:
             for key in sorted(own) if key != "n_workers" and asked.get(key) != own[key]]
 
 
+def _command_line_eval_keys() -> set[str]:
+    """The ``eval.*`` keys this command sets on its command line (none outside a Hydra app)."""
+    if not HydraConfig.initialized():
+        return set()
+    keys = (override.split("=", 1)[0].lstrip("+~") for override in HydraConfig.get().overrides.task)
+    return {key.split(".", 2)[1] for key in keys if key.startswith("eval.") and key.count(".") >= 1}
+
+
 def run_evaluate(cfg: Config) -> dict[str, float]:
     """Evaluate an existing run with this command's ``eval.*`` settings: the policies it lacks
-    (all of them with ``overwrite=true``), into the run directory or ``eval.out_dir``."""
+    (all of them with ``overwrite=true``), into the run directory or ``eval.out_dir``. A run
+    whose own evaluation was cut short (status ``trained``) takes every ``eval.*`` key the
+    command line leaves unset from its config.yaml, so ``task=evaluate run_dir=...`` completes it."""
     from gaitlab.learn.evaluate import (
         evaluate, evaluation_policies, format_summary, load_run_config, perturbation_settings, resolve_model_choice,
         trials_summary,
@@ -85,7 +95,12 @@ def run_evaluate(cfg: Config) -> dict[str, float]:
     import pandas as pd
 
     root = resolve_run_dir(cfg)
-    run_cfg = dataclasses.replace(load_run_config(root), eval=cfg.eval, run_dir=str(root))
+    own = load_run_config(root)
+    if not cfg.eval.out_dir and cfg.eval.tag is None and read_meta(root).get("status") == "trained":
+        asked = _command_line_eval_keys()
+        cfg = dataclasses.replace(cfg, eval=dataclasses.replace(
+            own.eval, **{key: getattr(cfg.eval, key) for key in asked if hasattr(cfg.eval, key)}))
+    run_cfg = dataclasses.replace(own, eval=cfg.eval, run_dir=str(root))
     out_root = Path(cfg.eval.out_dir) if cfg.eval.out_dir else None
     if cfg.eval.tag is not None and out_root is None:  # a robustness evaluation kept with the run
         out_root = RunPaths(root).robustness(cfg.eval.tag)

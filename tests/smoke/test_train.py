@@ -221,6 +221,13 @@ def test_evaluate_task_completes_a_run_whose_own_evaluation_failed(tmp_path):
     finished = json.loads(paths.meta.read_text())
     assert set(finished["evaluations"]) == {"deterministic", "stochastic"}
 
+    # without eval.* on the command line the run's own settings complete it (not the preset defaults)
+    _as_if_evaluation_died(paths, remove=("eval", "eval_stochastic"))
+    result = gaitlab("task=evaluate", f"run_dir={root}")
+    assert "marked done" in result.stdout and paths.done.is_file()
+    episodes = next(int(arg.split("=")[1]) for arg in own_eval if arg.startswith("eval.episodes="))
+    assert len(pd.read_csv(paths.trials)) == episodes != 50
+
     # the stochastic trials were written, the summaries never: they are rebuilt from the trials
     _as_if_evaluation_died(paths, remove=("eval",))
     before = (paths.root / "eval_stochastic" / "trials.csv").read_bytes()
