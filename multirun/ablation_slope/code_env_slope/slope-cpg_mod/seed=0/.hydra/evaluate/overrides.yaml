@@ -1,0 +1,2 @@
+- task=evaluate
+- run_dir='multirun/ablation_slope/code_env_slope/slope-cpg_mod/seed=0'
