@@ -59,6 +59,7 @@ from analysis.formatting import (  # noqa: E402
 DEFAULT_REWARD_THRESHOLD = 10_000.0  # ~2 m of net forward progress per training episode (5000 per metre)
 DEFAULT_SUCCESS_THRESHOLD = 0.5
 DEFAULT_SUCCESS_WINDOW = 100
+POSE_PROBES = ("base_y_m", "yaw_deg")  # the keys of a probe file's "pose" (gaitlab/vision/probe.py)
 
 STATS_NOTE = (
     "Values are means over seeds of each seed's mean over its trials; [low, high] is a 95 % percentile "
@@ -231,6 +232,8 @@ def vae_row(group: Group) -> dict[str, Any]:
         "probe_data_dirs": ";".join(sorted({Path(str(probe["data_dir"])).name for probe in probes})),
         "probe_ramp_ahead_accuracy": collect.finite_mean([float(a["latent_accuracy"]) for a in ahead]),
         "probe_ramp_ahead_majority": collect.finite_mean([float(a["majority_rate"]) for a in ahead]),
+        **{f"probe_{name}_r2": collect.finite_mean([float(p["pose"][name]["latent_r2"]) for p in probes if "pose" in p])
+           for name in POSE_PROBES},
         **provenance(group),
     }
 
@@ -242,8 +245,11 @@ def vae_markdown(rows: list[dict[str, Any]]) -> str:
         "Lowest val. loss (thesis def.) [95% CI]", "Thesis", "Val. loss per image, Eq 3.1 [95% CI]", "Best epoch",
     ]
     probed = any(r["probe_seeds"] for r in rows)
+    posed = any(math.isfinite(r[f"probe_{name}_r2"]) for r in rows for name in POSE_PROBES)
     if probed:
         headers.append("Latent probe: ramp 1 m ahead (majority class)")
+    if posed:
+        headers.append("Latent probe R²: lateral offset / heading")
     body = []
     for r in rows:
         thesis_rows = [int(x) for x in r["thesis_rows"].split(";") if x]
@@ -264,12 +270,19 @@ def vae_markdown(rows: list[dict[str, Any]]) -> str:
         if probed:
             body[-1].append(f"{100 * r['probe_ramp_ahead_accuracy']:.1f} % ({100 * r['probe_ramp_ahead_majority']:.1f} %)"
                             if r["probe_seeds"] else "not run")
+        if posed:
+            pose = [r[f"probe_{name}_r2"] for name in POSE_PROBES]
+            body[-1].append(" / ".join(fmt(v) for v in pose) if all(math.isfinite(v) for v in pose) else "not run")
     probe_note = (
         " Latent probe (issue 11): held-out accuracy of a logistic regression from the encoder's 16-d mu to "
         "\"ramp 1 m ahead of the eye\" (`python -m gaitlab task=probe env=slope vae.checkpoint=<run>/encoder.pt "
         "vae.data_dir=<images>`, the probe-<images>.json in the run directory), mean over the seeds probed, beside the "
         "majority-class rate of those images."
     ) if probed else ""
+    if posed:
+        probe_note += (" Pose probe: held-out R² of a ridge regression from mu to the base's lateral offset and heading "
+                       "(index.csv's base_y_m, yaw_deg; 0 = no better than their mean), which steering on the 2-m path "
+                       "needs and Table 3.3's observation lacks.")
     return "\n\n".join([
         "### Table 3.2: VAE hyperparameters and their lowest validation loss",
         markdown_table(headers, body),

@@ -6,6 +6,11 @@ regression from the standardised 16-d mu to each label of ``index.csv`` on a see
 stratified split. The held-out accuracy stands beside the majority-class rate (what a probe
 that ignores the image gets) and beside the same probe on 16x16 grey pixels (how much a
 simple model can read from the image at all).
+
+It also asks whether the latent says where the robot is on the path, which steering needs
+(Table 3.3's observation has neither the lateral offset nor the heading): a ridge regression
+from mu to the base's lateral offset ``base_y_m`` and heading ``yaw_deg`` of ``index.csv``,
+scored by held-out R^2 (0: no better than the mean) and RMSE beside the target's spread.
 """
 
 from __future__ import annotations
@@ -16,7 +21,7 @@ from typing import Any
 
 import numpy as np
 import torch
-from sklearn.linear_model import LogisticRegression
+from sklearn.linear_model import LogisticRegression, RidgeCV
 from sklearn.model_selection import train_test_split
 from sklearn.pipeline import make_pipeline
 from sklearn.preprocessing import StandardScaler
@@ -27,6 +32,8 @@ from gaitlab.vision import dataset
 from gaitlab.vision.encoder import load_encoder
 
 CHANGE_WITHIN_M = 1.0
+POSE_TARGETS = ("base_y_m", "yaw_deg")  # where on the path the robot stands and where it heads
+RIDGE_ALPHAS = np.logspace(-3, 3, 13)
 
 
 def labels(rows: list[dict[str, str]]) -> dict[str, np.ndarray]:
@@ -67,6 +74,20 @@ def probe_accuracy(features: np.ndarray, target: np.ndarray, seed: int, test_fra
     return float(model.fit(x_train, y_train).score(x_test, y_test))
 
 
+def poses(rows: list[dict[str, str]]) -> dict[str, np.ndarray]:
+    """The base's lateral offset [m] and heading [deg] per image (:data:`POSE_TARGETS`)."""
+    return {name: np.array([float(r[name]) for r in rows]) for name in POSE_TARGETS}
+
+
+def probe_regression(features: np.ndarray, target: np.ndarray, seed: int, test_fraction: float) -> tuple[float, float]:
+    """Held-out (R^2, RMSE) of a standardised ridge regression (alpha by leave-one-out CV on the
+    training part) on a seeded random split."""
+    x_train, x_test, y_train, y_test = train_test_split(features, target, test_size=test_fraction, random_state=seed)
+    model = make_pipeline(StandardScaler(), RidgeCV(alphas=RIDGE_ALPHAS)).fit(x_train, y_train)
+    error = model.predict(x_test) - y_test
+    return float(model.score(x_test, y_test)), float(np.sqrt(np.mean(error ** 2)))
+
+
 def output_path(checkpoint: str, data_dir: str) -> Path:
     """Where a probe's numbers go: ``probe-<data dir>.json`` beside the checkpoint when it sits in a
     finished ``task=vae`` run directory (``losses.csv`` and ``done`` beside it; Table 3.2 reads them
@@ -99,6 +120,13 @@ def run_probe(cfg: Config) -> dict[str, Any]:
             "latent_accuracy": round(probe_accuracy(mu, target, cfg.seed, 0.25), 4),
             "pixels_16x16_accuracy": round(probe_accuracy(pixels, target, cfg.seed, 0.25), 4),
         }
+    result["pose"] = {}
+    for name, target in poses(rows).items():
+        latent_r2, latent_rmse = probe_regression(mu, target, cfg.seed, 0.25)
+        pixels_r2, pixels_rmse = probe_regression(pixels, target, cfg.seed, 0.25)
+        result["pose"][name] = {"std": round(float(target.std()), 4),
+                                "latent_r2": round(latent_r2, 4), "latent_rmse": round(latent_rmse, 4),
+                                "pixels_16x16_r2": round(pixels_r2, 4), "pixels_16x16_rmse": round(pixels_rmse, 4)}
     out = output_path(cfg.vae.checkpoint, cfg.vae.data_dir)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(result, indent=2) + "\n")

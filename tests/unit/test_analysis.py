@@ -552,11 +552,13 @@ def test_seed_level_fisher_p_matches_the_hypergeometric_tail():
 # Table 3.2 with the latent probe (issue 11)
 
 
-def _probe_file(run: Path, accuracy: float, majority: float) -> None:
+def _probe_file(run: Path, accuracy: float, majority: float, pose_r2: tuple[float, float] | None = None) -> None:
     ahead = {"positive_fraction": majority, "majority_rate": majority, "latent_accuracy": accuracy,
              "pixels_16x16_accuracy": 0.9}
-    (run / "probe-vae_probe_seed1.json").write_text(json.dumps(
-        {"checkpoint": str(run / "encoder.pt"), "data_dir": "data/vae_probe_seed1", "labels": {"ramp_ahead": ahead}}))
+    probe = {"checkpoint": str(run / "encoder.pt"), "data_dir": "data/vae_probe_seed1", "labels": {"ramp_ahead": ahead}}
+    if pose_r2 is not None:  # written by task=probe from the pose probe on
+        probe["pose"] = {name: {"latent_r2": r2} for name, r2 in zip(("base_y_m", "yaw_deg"), pose_r2)}
+    (run / "probe-vae_probe_seed1.json").write_text(json.dumps(probe))
 
 
 def test_table_3_2_gains_the_latent_probe_of_the_rows_that_were_probed(tmp_path):
@@ -573,8 +575,17 @@ def test_table_3_2_gains_the_latent_probe_of_the_rows_that_were_probed(tmp_path)
     markdown = (tmp_path / "out" / "table_3_2.md").read_text()
     assert "| Best epoch | Latent probe: ramp 1 m ahead (majority class) |" in markdown
     assert "| 85.0 % (59.4 %) |" in markdown and "| not run |" in markdown
+    assert "R²" not in markdown  # probe files from before the pose probe: no pose column
     # without any probe the column is left out (the golden table above)
     assert "Latent probe" not in (EXPECTED / "table_3_2.md").read_text()
+    _probe_file(root / "table_3_2" / "table_3_2_row3" / "seed=0", 0.90, 0.594, pose_r2=(0.40, 0.50))
+    _probe_file(root / "table_3_2" / "table_3_2_row3" / "seed=1", 0.80, 0.594, pose_r2=(0.60, 0.70))
+    make_tables.main([str(root), "--out", str(tmp_path / "out"), *FIXTURE_ARGS])
+    rows = pd.read_csv(tmp_path / "out" / "table_3_2.csv").set_index("row")
+    assert rows.loc["table_3_2_row3", "probe_base_y_m_r2"] == pytest.approx(0.5)  # mean over the seeds
+    assert rows.loc["table_3_2_row3", "probe_yaw_deg_r2"] == pytest.approx(0.6)
+    markdown = (tmp_path / "out" / "table_3_2.md").read_text()
+    assert "| Latent probe R²: lateral offset / heading |" in markdown and "| 0.50 / 0.60 |" in markdown
 
 
 def _slope_copy(target: Path, edits: dict, monitor: str, timesteps: int) -> Path:

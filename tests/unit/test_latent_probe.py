@@ -30,6 +30,20 @@ def test_probe_reads_a_label_the_features_carry_and_not_one_they_do_not():
     assert probe.probe_accuracy(noise, target, seed=0, test_fraction=0.25) < 0.75
 
 
+def test_pose_probe_reads_the_lateral_offset_and_heading_of_the_index_and_scores_them_by_held_out_r2():
+    rows = [{"base_y_m": "0.25", "yaw_deg": "-12.5"}, {"base_y_m": "-0.9", "yaw_deg": "3.0"}]
+    poses = probe.poses(rows)
+    assert poses["base_y_m"].tolist() == [0.25, -0.9] and poses["yaw_deg"].tolist() == [-12.5, 3.0]
+    rng = np.random.default_rng(0)
+    y = rng.uniform(-0.9, 0.9, 400)  # the collector's lateral range
+    carried = np.column_stack([2.0 * y + rng.normal(0, 0.01, 400), rng.normal(size=(400, 15))])
+    r2, rmse = probe.probe_regression(carried, y, seed=0, test_fraction=0.25)
+    assert r2 > 0.99 and rmse < 0.02  # linear in one feature: read almost exactly
+    r2, rmse = probe.probe_regression(rng.normal(size=(400, 16)), y, seed=0, test_fraction=0.25)
+    # features unrelated to the offset: no better than its mean (R^2 near or below 0, RMSE near its std 0.52)
+    assert r2 < 0.1 and rmse > 0.45
+
+
 def test_probe_of_a_vae_run_is_written_into_the_run_directory(tmp_path):
     run = tmp_path / "table_3_2_row1" / "seed=0"
     run.mkdir(parents=True)
