@@ -471,17 +471,16 @@ def slope_screen_curves(loaded: Sequence[Run], path: Path) -> Path:
         raise Skip("no finished slope screen runs; produce them with: "
                    "python -m gaitlab --multirun experiment=ablation_slope_screen seed=0")
     fig, ax = plt.subplots(figsize=(9.5, 5.2))
-    rows = [label for label in curves if not label.startswith(("code_env_slope (", "Table 4.7 ("))]
-    colors = {label: plt.get_cmap("tab10")(i % 10) for i, label in enumerate(sorted(rows))}
-    for label, curve in sorted(curves.items()):
-        reference = label not in colors
-        style = ({"color": "black", "lw": 2.4} if label.startswith("code_env_slope (") else
-                 {"color": "0.45", "lw": 2.4, "ls": "--"} if reference else {"color": colors[label], "lw": 1.6})
-        name = (label.replace("code_env_slope (", "code_env_slope: all five switches (") if label.startswith("code_env_slope (")
-                else label.replace("Table 4.7 (", "Table 4.7's run: none of them (") if reference
-                else label.replace("code_env_slope_minus_", "minus "))
-        ax.plot(curve["from_timesteps"] + slope_screen.CURVE_BUCKET_STEPS / 2, curve["mean_final_x_m"], label=name,
-                **style)
+    rows = sorted({c["label"] for c in curves if c["role"] == "row"})
+    colors = {"bundle": "black", "gaitlab": "0.5", **{label: plt.get_cmap("tab10")(i % 10) for i, label in enumerate(rows)}}
+    seeds = sorted({c["seed"] for c in curves})
+    styles = {seed: ("-", "--", ":", "-.")[i % 4] for i, seed in enumerate(seeds)}
+    for c in curves:
+        color = colors[c["role"]] if c["role"] != "row" else colors[c["label"]]
+        label = c["label"].replace("code_env_slope_minus_", "minus ")
+        ax.plot(c["curve"]["from_timesteps"] + slope_screen.CURVE_BUCKET_STEPS / 2, c["curve"]["mean_final_x_m"],
+                color=color, ls=styles[c["seed"]], lw=2.4 if c["role"] != "row" else 1.6,
+                label=f"{label}, seed {c['seed']}")
     ax.set_xlabel("timesteps")
     ax.xaxis.set_major_formatter(EngFormatter(sep=""))
     ax.set_ylabel("mean final x of training episodes [m]")

@@ -25,8 +25,11 @@ from analysis.formatting import fmt, fmt_int, markdown_table
 from gaitlab import runs
 
 SCREEN_EXPERIMENT = "ablation_slope_screen"
-BUNDLE = ("ablation_slope", "code_env_slope")  # (experiment_name, variant): all five switches
-GAITLAB = ("table_4_7", "default")  # none of them
+# (experiment_name, variant) of the references, the full-length sweep's run first: all five switches,
+# and none of them (gaitlab's slope defaults); a seed without a long run has them as screen rows
+BUNDLE = (("ablation_slope", "code_env_slope"), (SCREEN_EXPERIMENT, "code_env_slope"))
+GAITLAB = (("table_4_7", "default"), (SCREEN_EXPERIMENT, "default"))
+ROLES = {"bundle": "all five switches (code_env_slope)", "gaitlab": "none (gaitlab's slope defaults, Table 4.7)"}
 WINDOW_STEPS = 500_000
 CURVE_BUCKET_STEPS = 100_000
 
@@ -39,18 +42,35 @@ def _training_runs(loaded: Sequence[Run]) -> list[Run]:
     return sorted(kept.values(), key=lambda run: run.name)
 
 
-def _is(run: Run, experiment_variant: tuple[str, str]) -> bool:
-    return (run.get("experiment_name"), run.get("variant", "default")) == experiment_variant
+def _reference(candidates: Sequence[Run], like: Run, which: Sequence[tuple[str, str]], budget: int) -> Optional[Run]:
+    """The first run of ``which``'s (experiment, variant) pairs with ``like``'s method, seed and
+    algorithm trained at least ``budget`` steps from scratch (a fork's early steps are another run's)."""
+    for experiment_variant in which:
+        matches = [run for run in candidates
+                   if (run.get("experiment_name"), run.get("variant", "default")) == experiment_variant
+                   and run.seed == like.seed and run.get("method.name") == like.get("method.name")
+                   and run.algo == like.algo and (run.timesteps or 0) >= budget
+                   and not (run.meta.get("copied_from") or {})]
+        if matches:
+            return sorted(matches, key=lambda run: run.name)[0]
+    return None
 
 
-def _reference(candidates: Sequence[Run], like: Run, which: tuple[str, str], budget: int) -> Optional[Run]:
-    """The run of ``which`` with ``like``'s method, seed and algorithm trained at least ``budget`` steps,
-    found under its own sweep directory first (a fork elsewhere is a second choice)."""
-    matches = [run for run in candidates if _is(run, which) and run.seed == like.seed
-               and run.get("method.name") == like.get("method.name") and run.algo == like.algo
-               and (run.timesteps or 0) >= budget and not (run.meta.get("copied_from") or {})]
-    matches.sort(key=lambda run: (not run.name.startswith(f"{which[0]}/"), run.name))
-    return matches[0] if matches else None
+def screen_groups(loaded: Sequence[Run]) -> list[tuple[int, Optional[Run], Optional[Run], list[Run]]]:
+    """Per (method, seed, algorithm) of the screen: its budget, the bundle's and gaitlab's
+    reference runs (None when missing) and its other rows, ordered by variant."""
+    candidates = _training_runs(loaded)
+    screen = [run for run in candidates if run.get("experiment_name") == SCREEN_EXPERIMENT]
+    groups = []
+    for key in sorted({(str(run.get("method.name")), run.seed, run.algo) for run in screen}):
+        members = [run for run in screen if (str(run.get("method.name")), run.seed, run.algo) == key]
+        budget = max(int(run.get("train.total_timesteps")) for run in members)
+        bundle = _reference(candidates, members[0], BUNDLE, budget)
+        gaitlab = _reference(candidates, members[0], GAITLAB, budget)
+        references = {run.root for run in (bundle, gaitlab) if run is not None}
+        rows = sorted((run for run in members if run.root not in references), key=lambda r: str(r.get("variant")))
+        groups.append((budget, bundle, gaitlab, rows))
+    return groups
 
 
 def episodes_until(run: Run, budget: int) -> pd.DataFrame:
@@ -115,20 +135,14 @@ def screen_rows(loaded: Sequence[Run], window: int = WINDOW_STEPS) -> list[dict[
     budget, then one row per screen variant."""
     if window < 1:
         raise ValueError(f"window must be a positive number of timesteps, not {window}")
-    candidates = _training_runs(loaded)
-    screen = [run for run in candidates if run.get("experiment_name") == SCREEN_EXPERIMENT]
     rows: list[dict[str, Any]] = []
-    for key in sorted({(str(run.get("method.name")), run.seed, run.algo) for run in screen}):
-        members = [run for run in screen if (str(run.get("method.name")), run.seed, run.algo) == key]
-        budget = max(int(run.get("train.total_timesteps")) for run in members)
-        bundle = _reference(candidates, members[0], BUNDLE, budget)
-        gaitlab = _reference(candidates, members[0], GAITLAB, budget)
+    for budget, bundle, gaitlab, members in screen_groups(loaded):
         group = []
         if bundle is not None:
-            group.append(_row(bundle, "all five switches (code_env_slope)", budget, window, "—", False))
+            group.append(_row(bundle, ROLES["bundle"], budget, window, "—", False))
         if gaitlab is not None:
-            group.append(_row(gaitlab, "none (Table 4.7's run)", budget, window, "all five", False))
-        for run in sorted(members, key=lambda r: str(r.get("variant"))):
+            group.append(_row(gaitlab, ROLES["gaitlab"], budget, window, "all five", False))
+        for run in members:
             group.append(_row(run, str(run.get("variant")), budget, window, restored_keys(run, bundle), True))
         bundle_x = group[0]["mean_final_x_m"] if bundle is not None else math.nan
         gaitlab_x = group[1 if bundle is not None else 0]["mean_final_x_m"] if gaitlab is not None else math.nan
@@ -153,36 +167,32 @@ def screen_markdown(rows: Sequence[dict[str, Any]]) -> str:
     budget = rows[0]["budget"] if rows else 0
     note = (f"Training episodes (train/monitor.csv) that ended in the last {window:,} of the screen's {budget:,} "
             f"timesteps; the two references are longer runs of the same seed cut to that budget (a constant "
-            f"learning rate makes their first steps independent of their length). Kept: mean final x placed from "
-            f"Table 4.7's run (0) to code_env_slope's (1); a row that keeps little names a switch the bundle needs. "
+            f"learning rate makes their first steps independent of their length), or for a seed without such a run "
+            f"the screen's own code_env_slope and default rows. Kept: mean final x placed from gaitlab's defaults (0) "
+            f"to code_env_slope (1), per seed; a row that keeps little names a switch the bundle needs, or, "
+            f"the budget being short, one without which it learns later. "
             f"Evaluation: the screen's own {rows[-1]['eval_trials'] if rows else 10} sampled trials of its best "
             f"model (references: see their own tables, evaluated at their full budget).")
     return "\n\n".join(["### Slope env screen: code_env_slope with one switch put back", markdown_table(headers, body),
                         note])
 
 
-def screen_curves(loaded: Sequence[Run], bucket_steps: int = CURVE_BUCKET_STEPS) -> dict[str, pd.DataFrame]:
-    """Per screen row label, mean final x of its training episodes per ``bucket_steps`` up to the
-    screen's budget (columns from_timesteps, mean_final_x_m), references included."""
-    curves: dict[str, pd.DataFrame] = {}
-    candidates = _training_runs(loaded)
-    screen = [run for run in candidates if run.get("experiment_name") == SCREEN_EXPERIMENT]
-    for run in screen:
-        budget = int(run.get("train.total_timesteps"))
-        labelled = [(f"{run.get('variant')} (seed {run.seed})", run)]
-        for which, label in ((BUNDLE, "code_env_slope"), (GAITLAB, "Table 4.7")):
-            reference = _reference(candidates, run, which, budget)
-            if reference is not None:
-                labelled.append((f"{label} (seed {reference.seed})", reference))
-        for label, member in labelled:
-            if label in curves:
-                continue
-            episodes = episodes_until(member, budget).copy()
+def screen_curves(loaded: Sequence[Run], bucket_steps: int = CURVE_BUCKET_STEPS) -> list[dict[str, Any]]:
+    """Per screen run and reference: its ``role`` (bundle, gaitlab or row), ``label``, ``seed`` and
+    ``curve``, the mean final x of its training episodes per ``bucket_steps`` up to the screen's
+    budget (columns from_timesteps, mean_final_x_m)."""
+    curves = []
+    for budget, bundle, gaitlab, members in screen_groups(loaded):
+        labelled = [(role, run) for role, run in (("bundle", bundle), ("gaitlab", gaitlab)) if run is not None]
+        for role, run in labelled + [("row", run) for run in members]:
+            episodes = episodes_until(run, budget).copy()
             episodes["from_timesteps"] = (episodes["timesteps"] // bucket_steps) * bucket_steps
-            curves[label] = (episodes.groupby("from_timesteps", as_index=False)["x_m"].mean()
-                             .rename(columns={"x_m": "mean_final_x_m"}))
+            curve = (episodes.groupby("from_timesteps", as_index=False)["x_m"].mean()
+                     .rename(columns={"x_m": "mean_final_x_m"}))
+            label = ROLES.get(role, str(run.get("variant")))
+            curves.append({"role": role, "label": label, "seed": run.seed, "run": run.name, "curve": curve})
     return curves
 
 
-__all__ = ["SCREEN_EXPERIMENT", "WINDOW_STEPS", "kept_share", "screen_curves", "screen_markdown", "screen_rows",
-           "window_numbers"]
+__all__ = ["SCREEN_EXPERIMENT", "WINDOW_STEPS", "kept_share", "screen_curves", "screen_groups", "screen_markdown",
+           "screen_rows", "window_numbers"]

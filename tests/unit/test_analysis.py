@@ -620,7 +620,7 @@ def slope_screen_runs(tmp_path: Path) -> Path:
 
 def test_slope_screen_rows_sit_between_the_bundle_and_gaitlabs_run_cut_to_the_screens_budget(slope_screen_runs):
     rows = slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000)
-    assert [r["row"] for r in rows] == ["all five switches (code_env_slope)", "none (Table 4.7's run)",
+    assert [r["row"] for r in rows] == ["all five switches (code_env_slope)", "none (gaitlab's slope defaults, Table 4.7)",
                                         "code_env_slope_minus_stand"]
     bundle, gaitlab, row = rows
     # episodes ending in (2000, 4000]: bundle 4.0 and 10.5 m; gaitlab 1.0 and 2.0 m (6,000 is past the budget)
@@ -642,7 +642,23 @@ def test_slope_screen_is_a_table_and_a_figure_and_a_missing_gap_gives_no_kept_sh
     assert list(pd.read_csv(out / "slope_screen.csv")["row"])[-1] == "code_env_slope_minus_stand"
     made = make_figures.make_figures([slope_screen_runs], out, only=["fig_slope_screen"])
     assert made["fig_slope_screen"].stat().st_size > 5000
-    curves = slope_screen.screen_curves(collect.load_runs([slope_screen_runs]), bucket_steps=2000)
-    assert curves["code_env_slope (seed 0)"]["mean_final_x_m"].tolist() == [0.2, 7.25]  # 4,100 is past the budget
-    assert curves["Table 4.7 (seed 0)"]["from_timesteps"].tolist() == [0, 2000]
+    curves = {c["role"]: c for c in slope_screen.screen_curves(collect.load_runs([slope_screen_runs]), bucket_steps=2000)}
+    assert curves["bundle"]["curve"]["mean_final_x_m"].tolist() == [0.2, 7.25]  # 4,100 is past the budget
+    assert curves["gaitlab"]["curve"]["from_timesteps"].tolist() == [0, 2000]
+    assert (curves["row"]["label"], curves["row"]["seed"]) == ("code_env_slope_minus_stand", 0)
     assert math.isnan(slope_screen.kept_share(2.0, 1.0, 1.0)) and math.isnan(slope_screen.kept_share(2.0, 1.0, 3.0))
+
+
+def test_a_seed_without_long_runs_takes_the_screens_own_code_env_slope_row_as_its_bundle(slope_screen_runs):
+    screen = slope_screen_runs / "ablation_slope_screen"
+    own = {"experiment_name": "ablation_slope_screen", "train.total_timesteps": 4000, "seed": 1}
+    _slope_copy(screen / "code_env_slope" / "slope-cpg_mod" / "seed=1", {**own, "variant": "code_env_slope",
+                "env.start_pose": "stand"}, "1,100,1.0,3000,6.0,False,False\n", timesteps=4000)
+    _slope_copy(screen / "code_env_slope_minus_stand" / "slope-cpg_mod" / "seed=1", {**own,
+                "variant": "code_env_slope_minus_stand", "env.start_pose": "pattern"},
+                "1,100,1.0,3000,1.5,False,True\n", timesteps=4000)
+    rows = [r for r in slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000) if r["seed"] == 1]
+    assert [r["row"] for r in rows] == ["all five switches (code_env_slope)", "code_env_slope_minus_stand"]
+    assert rows[0]["run"] == "ablation_slope_screen/code_env_slope/slope-cpg_mod/seed=1"
+    assert rows[1]["restores"] == "env.start_pose=pattern" and rows[1]["mean_final_x_m"] == 1.5
+    assert math.isnan(rows[1]["kept"])  # no run of gaitlab's defaults for seed 1: nothing to place it against
