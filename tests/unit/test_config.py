@@ -154,6 +154,20 @@ def test_the_slope_screen_segments_row_restores_the_thesis_texts_2_3_4_m():
     assert row.sim == code.sim and row.eval.episodes == 10 and row.eval.deterministic is False
 
 
+@pytest.mark.parametrize("preset, table, vision", [("table_4_7_code_env", "table_4_7", True),
+                                                  ("table_4_5_code_env", "table_4_5", True),
+                                                  ("vision_ablation_code_env", "vision_ablation", False)])
+def test_code_env_presets_are_their_table_in_the_code_env_slope_rows_env(preset, table, vision):
+    cfg = load_config([f"experiment={preset}", "method=cpg_mod"])
+    thesis_table = load_config([f"experiment={table}", "method=cpg_mod"])
+    row = load_config(["experiment=ablation_slope", "ablation=code_env_slope"])
+    assert (cfg.experiment_name, cfg.variant) == (preset, "code_env_slope")
+    assert cfg.ppo == thesis_table.ppo  # Table 4.4 for 4.5, Table 4.6 for 4.7 and the vision ablation
+    assert cfg.sim == row.sim and cfg.env == dataclasses.replace(row.env, vision=vision)
+    assert cfg.env.vision is thesis_table.env.vision is vision
+    assert (cfg.train, cfg.eval) == (thesis_table.train, thesis_table.eval)  # 5·10^6 steps, one env, 50 trials
+
+
 def test_the_blind_86pct_row_differs_from_code_86pct_run_only_in_vision():
     blind = load_config(["experiment=ablation_slope", "ablation=code_86pct_run_blind"])
     seeing = load_config(["experiment=ablation_slope", "ablation=code_86pct_run"])
@@ -185,7 +199,8 @@ def test_ablation_round_2_trains_one_env_unless_the_row_changes_the_env_count(va
 
 
 @pytest.mark.parametrize("experiment", ["table_4_3", "table_4_5", "table_4_7", "vision_ablation", "robust_slope",
-                                        "energy_slope"])
+                                        "energy_slope", "table_4_7_code_env", "table_4_5_code_env",
+                                        "vision_ablation_code_env"])
 def test_the_thesis_table_presets_train_one_env_as_the_thesis_code_did(experiment):
     train = load_config([f"experiment={experiment}", "method=cpg_mod"]).train  # train.py: DummyVecEnv([one env])
     assert (train.n_envs, train.vec_env, train.n_workers) == (1, "dummy", 1)
