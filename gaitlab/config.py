@@ -693,10 +693,13 @@ class CameraConfig:
 
 @dataclass
 class ForkConfig:
-    """``task=fork``: the finished run to copy into ``run_dir``, and why (kept in meta.json)."""
+    """``task=fork``: the finished run to copy into ``run_dir``, and why (kept in meta.json).
+    ``adopt``: the copy takes this command's config instead (refused unless it trains exactly as
+    the source did), without the source's evaluations, for ``task=evaluate`` to redo with its own."""
 
     source: Optional[str] = None
     why: str = ""
+    adopt: bool = False
 
 
 @dataclass

@@ -10,6 +10,7 @@ import time
 from pathlib import Path
 
 import pandas as pd
+import yaml
 import pytest
 
 from gaitlab.runs import TRIAL_COLUMNS, RunPaths
@@ -344,6 +345,27 @@ def test_an_extension_killed_before_its_first_checkpoint_restarts_from_the_final
     assert meta["timesteps_done"] == 1024 and meta["resumed_from_timesteps"] == 512
     assert pd.read_csv(root / "train" / "progress.csv")["time/total_timesteps"].tolist() == [256, 512, 768, 1024]
     assert (root / "eval_at_512" / "trials.csv").exists() and (root / "done").exists()
+
+
+def test_an_adopted_copy_takes_the_commands_config_and_is_evaluated_with_its_own_settings(tmp_path):
+    source, copy = tmp_path / "source", tmp_path / "copy"
+    gaitlab(*TINY, "experiment_name=row_sweep", f"run_dir={source}")
+    adopt = ["task=fork", f"fork.source={source}", "fork.why=the table preset run", "fork.adopt=true",
+             "experiment_name=table_sweep", f"run_dir={copy}"]
+    other = [arg.replace("ppo.n_epochs=2", "ppo.n_epochs=3") for arg in TINY]  # another training setup
+    refused = gaitlab(*other, *adopt, check=False)
+    assert refused.returncode == 2 and "fork.adopt" in refused.stderr and "ppo.n_epochs" in refused.stderr
+    assert not copy.exists() or not (copy / "meta.json").exists()
+    gaitlab(*TINY, *adopt, "eval.episodes=3")  # evaluation settings may differ
+    assert (copy / "model.zip").read_bytes() == (source / "model.zip").read_bytes()
+    assert not (copy / "eval").exists() and not (copy / "done").exists()
+    saved = yaml.safe_load((copy / "config.yaml").read_text())
+    assert (saved["experiment_name"], saved["task"], saved["eval"]["episodes"]) == ("table_sweep", "train", 3)
+    meta = json.loads((copy / "meta.json").read_text())
+    assert meta["status"] == "trained" and meta["copied_from"]["adopted"] is True and meta["evaluation"] is None
+    result = gaitlab("task=evaluate", f"run_dir={copy}")  # the copy's own eval settings: 3 trials
+    assert "marked done" in result.stdout and len(pd.read_csv(copy / "eval" / "trials.csv")) == 3
+    assert len(pd.read_csv(source / "eval" / "trials.csv")) == 2  # the source keeps its own
 
 
 def test_a_forked_copy_extends_while_its_source_stays_as_it_was(tmp_path):
