@@ -166,6 +166,13 @@ def prepare_run_dir(cfg: Config, root: Path) -> Optional[tuple[int, Path, Path]]
         # an extension that died before its first checkpoint restarts from the final model it
         # extends, not from scratch nor from an older checkpoint of the first budget
         checkpoint = (int(extended_from), paths.model, paths.vecnormalize)
+    meta = read_meta(root)
+    if meta.get("status") == "trained" and paths.model.exists() and paths.vecnormalize.exists():
+        final = int(meta.get("timesteps_done") or 0)
+        if final and (checkpoint is None or checkpoint[0] < final):
+            # training finished (an adopted copy, task=fork fork.adopt=true, keeps no checkpoints): its final
+            # model is where a larger budget resumes, and nothing of the run is thrown away
+            checkpoint = (final, paths.model, paths.vecnormalize)
     if (checkpoint is not None or paths.model.exists()) and paths.config.exists():
         _refuse_if_config_differs(paths, cfg, "an unfinished run")
     if checkpoint is None:
@@ -238,7 +245,8 @@ def train(cfg: Config, root: Path) -> Path:
     budget = total_timesteps(cfg)
     paths.config.write_text(to_yaml(cfg))
     meta = read_meta(root)
-    if meta.get("status") == "trained" and paths.model.exists() and paths.vecnormalize.exists():
+    if (meta.get("status") == "trained" and paths.model.exists() and paths.vecnormalize.exists()
+            and not wants_more_steps(cfg, root)):
         log.info(f"{root} is already trained ({meta.get('timesteps_done')} timesteps); evaluating it")
         return root
     if checkpoint:

@@ -367,6 +367,16 @@ def test_an_adopted_copy_takes_the_commands_config_and_is_evaluated_with_its_own
     assert "marked done" in result.stdout and len(pd.read_csv(copy / "eval" / "trials.csv")) == 3
     assert len(pd.read_csv(source / "eval" / "trials.csv")) == 2  # the source keeps its own
 
+    # the preset's training command on an adopted copy keeps its training and extends it from the final model
+    extended = tmp_path / "extended"
+    gaitlab(*TINY, *[arg.replace(f"run_dir={copy}", f"run_dir={extended}") for arg in adopt])
+    first_episodes = (extended / "train" / "monitor.csv").read_text()
+    longer = [arg.replace("train.total_timesteps=512", "train.total_timesteps=1024") for arg in TINY]
+    gaitlab(*longer, "experiment_name=table_sweep", f"run_dir={extended}")
+    meta = json.loads((extended / "meta.json").read_text())
+    assert meta["timesteps_done"] == 1024 and meta["resumed_from_timesteps"] == 512 and (extended / "done").exists()
+    assert (extended / "train" / "monitor.csv").read_text().startswith(first_episodes)  # nothing thrown away
+
 
 def test_a_forked_copy_extends_while_its_source_stays_as_it_was(tmp_path):
     source, copy = tmp_path / "source", tmp_path / "copy"
