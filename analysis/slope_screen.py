@@ -138,10 +138,10 @@ def screen_rows(loaded: Sequence[Run], window: int = WINDOW_STEPS) -> list[dict[
     rows: list[dict[str, Any]] = []
     for budget, bundle, gaitlab, members in screen_groups(loaded):
         group = []
-        if bundle is not None:
-            group.append(_row(bundle, ROLES["bundle"], budget, window, "—", False))
-        if gaitlab is not None:
-            group.append(_row(gaitlab, ROLES["gaitlab"], budget, window, "all five", False))
+        for run, role, restores in ((bundle, "bundle", "—"), (gaitlab, "gaitlab", "all five")):
+            if run is not None:  # a reference trained to the screen's budget was evaluated there too
+                own = run.get("experiment_name") == SCREEN_EXPERIMENT
+                group.append(_row(run, ROLES[role], budget, window, restores, own))
         for run in members:
             group.append(_row(run, str(run.get("variant")), budget, window, restored_keys(run, bundle), True))
         bundle_x = group[0]["mean_final_x_m"] if bundle is not None else math.nan
@@ -171,8 +171,8 @@ def screen_markdown(rows: Sequence[dict[str, Any]]) -> str:
             f"the screen's own code_env_slope and default rows. Kept: mean final x placed from gaitlab's defaults (0) "
             f"to code_env_slope (1), per seed; a row that keeps little names a switch the bundle needs, or, "
             f"the budget being short, one without which it learns later. "
-            f"Evaluation: the screen's own {rows[-1]['eval_trials'] if rows else 10} sampled trials of its best "
-            f"model (references: see their own tables, evaluated at their full budget).")
+            f"Evaluation: the screen's own sampled trials of its best model (references trained longer: see their "
+            f"own tables, evaluated at their full budget).")
     return "\n\n".join(["### Slope env screen: code_env_slope with one switch put back", markdown_table(headers, body),
                         note])
 

@@ -660,5 +660,6 @@ def test_a_seed_without_long_runs_takes_the_screens_own_code_env_slope_row_as_it
     rows = [r for r in slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000) if r["seed"] == 1]
     assert [r["row"] for r in rows] == ["all five switches (code_env_slope)", "code_env_slope_minus_stand"]
     assert rows[0]["run"] == "ablation_slope_screen/code_env_slope/slope-cpg_mod/seed=1"
+    assert rows[0]["eval_trials"] > 0  # a reference trained in the screen was evaluated at its budget
     assert rows[1]["restores"] == "env.start_pose=pattern" and rows[1]["mean_final_x_m"] == 1.5
     assert math.isnan(rows[1]["kept"])  # no run of gaitlab's defaults for seed 1: nothing to place it against
