@@ -22,6 +22,7 @@ import pandas as pd
 from analysis import collect
 from analysis.collect import Run
 from analysis.formatting import fmt, fmt_int, markdown_table
+from analysis.training_episodes import slope_training_runs
 from gaitlab import runs
 
 SCREEN_EXPERIMENT = "ablation_slope_screen"
@@ -32,14 +33,6 @@ GAITLAB = (("table_4_7", "default"), (SCREEN_EXPERIMENT, "default"))
 ROLES = {"bundle": "all five switches (code_env_slope)", "gaitlab": "none (gaitlab's slope defaults, Table 4.7)"}
 WINDOW_STEPS = 500_000
 CURVE_BUCKET_STEPS = 100_000
-
-
-def _training_runs(loaded: Sequence[Run]) -> list[Run]:
-    """Each slope training run once (its main evaluation's entry) that has a monitor file."""
-    kept = {run.root: run for run in loaded
-            if run.task == "train" and run.evaluation is None and run.get("env.name") == "slope"
-            and runs.RunPaths(run.root).monitor.exists()}
-    return sorted(kept.values(), key=lambda run: run.name)
 
 
 def _reference(candidates: Sequence[Run], like: Run, which: Sequence[tuple[str, str]], budget: int) -> Optional[Run]:
@@ -59,7 +52,7 @@ def _reference(candidates: Sequence[Run], like: Run, which: Sequence[tuple[str, 
 def screen_groups(loaded: Sequence[Run]) -> list[tuple[int, Optional[Run], Optional[Run], list[Run]]]:
     """Per (method, seed, algorithm) of the screen: its budget, the bundle's and gaitlab's
     reference runs (None when missing) and its other rows, ordered by variant."""
-    candidates = _training_runs(loaded)
+    candidates = slope_training_runs(loaded)
     screen = [run for run in candidates if run.get("experiment_name") == SCREEN_EXPERIMENT]
     groups = []
     for key in sorted({(str(run.get("method.name")), run.seed, run.algo) for run in screen}):

@@ -22,7 +22,7 @@ from gaitlab import runs
 BUCKET_STEPS = 500_000
 
 
-def _training_runs(loaded: Sequence[Run]) -> list[Run]:
+def slope_training_runs(loaded: Sequence[Run]) -> list[Run]:
     """Each finished slope training run once (its main evaluation's entry), ordered by name."""
     kept = {run.root: run for run in loaded
             if run.task == "train" and run.evaluation is None and run.get("env.name") == "slope"
@@ -35,7 +35,7 @@ def episode_rows(loaded: Sequence[Run], bucket_steps: int = BUCKET_STEPS) -> lis
     if bucket_steps < 1:
         raise ValueError(f"bucket_steps must be a positive number of timesteps, not {bucket_steps}")
     rows = []
-    for run in _training_runs(loaded):
+    for run in slope_training_runs(loaded):
         episodes = runs.load_monitor(run.root)
         copied_at = (run.meta.get("copied_from") or {}).get("timesteps")
         if copied_at is not None:  # a copy's earlier episodes are its source's rows
@@ -73,4 +73,4 @@ def episodes_markdown(rows: Sequence[dict[str, Any]], bucket_steps: int = BUCKET
     return "\n\n".join(["### Training episodes over training (slope runs)", markdown_table(headers, body), note])
 
 
-__all__ = ["BUCKET_STEPS", "episode_rows", "episodes_markdown"]
+__all__ = ["BUCKET_STEPS", "episode_rows", "episodes_markdown", "slope_training_runs"]
