@@ -1,0 +1,3 @@
+- task=evaluate
+- run_dir='multirun/table_4_7_code_env/slope-cpg_mod/seed=0'
+- eval.n_workers=1
