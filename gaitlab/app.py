@@ -79,7 +79,7 @@ def _command_line_eval_keys() -> set[str]:
     if not HydraConfig.initialized():
         return set()
     keys = (override.split("=", 1)[0].lstrip("+~") for override in HydraConfig.get().overrides.task)
-    return {key.split(".", 2)[1] for key in keys if key.startswith("eval.") and key.count(".") >= 1}
+    return {key.split(".", 2)[1] for key in keys if key.startswith("eval.")}
 
 
 def run_evaluate(cfg: Config) -> dict[str, float]:
@@ -99,7 +99,7 @@ def run_evaluate(cfg: Config) -> dict[str, float]:
     if not cfg.eval.out_dir and cfg.eval.tag is None and read_meta(root).get("status") == "trained":
         asked = _command_line_eval_keys()
         cfg = dataclasses.replace(cfg, eval=dataclasses.replace(
-            own.eval, **{key: getattr(cfg.eval, key) for key in asked if hasattr(cfg.eval, key)}))
+            own.eval, **{key: getattr(cfg.eval, key) for key in asked}))
     run_cfg = dataclasses.replace(own, eval=cfg.eval, run_dir=str(root))
     out_root = Path(cfg.eval.out_dir) if cfg.eval.out_dir else None
     if cfg.eval.tag is not None and out_root is None:  # a robustness evaluation kept with the run
