@@ -663,3 +663,76 @@ def test_a_seed_without_long_runs_takes_the_screens_own_code_env_slope_row_as_it
     assert rows[0]["eval_trials"] > 0  # a reference trained in the screen was evaluated at its budget
     assert rows[1]["restores"] == "env.start_pose=pattern" and rows[1]["mean_final_x_m"] == 1.5
     assert math.isnan(rows[1]["kept"])  # no run of gaitlab's defaults for seed 1: nothing to place it against
+
+
+def _plan(path: Path, entries: list[dict]) -> Path:
+    path.write_text(yaml.safe_dump(entries))
+    return path
+
+
+@pytest.fixture
+def status_runs(tmp_path: Path) -> Path:
+    """table_4_5's evaluated cpg_mod seed 0, an unfinished seed 1 with a checkpoint, and a longer
+    copy of seed 0 filed outside the preset's directory."""
+    root = tmp_path / "multirun"
+    _copy_run("table_4_5/slope-cpg_mod/seed=0", root / "table_4_5" / "slope-cpg_mod" / "seed=0")
+    unfinished = _copy_run("table_4_5/slope-cpg_mod/seed=0", root / "table_4_5" / "slope-cpg_mod" / "seed=1")
+    (unfinished / "done").unlink()
+    _edit_config(unfinished, "seed", 1)
+    meta = json.loads((unfinished / "meta.json").read_text())
+    meta.update(status="running", timesteps_done=None, total_timesteps=4096, mean_steps_per_s=100.0,
+                evaluation=None, evaluations=None)
+    (unfinished / "meta.json").write_text(json.dumps(meta))
+    (unfinished / "checkpoints").mkdir()
+    for name in ("model_2048_steps.zip", "vecnormalize_2048_steps.pkl", "model_1024_steps.zip",
+                 "vecnormalize_1024_steps.pkl", "model_3072_steps.zip"):  # 3072 lacks its VecNormalize: incomplete
+        (unfinished / "checkpoints" / name).write_bytes(b"")
+    copy = _copy_run("table_4_5/slope-cpg_mod/seed=0", root / "budget_1e7" / "slope-cpg_mod" / "seed=0")
+    meta = json.loads((copy / "meta.json").read_text())
+    meta.update(timesteps_done=8192, total_timesteps=8192)
+    (copy / "meta.json").write_text(json.dumps(meta))
+    return root
+
+
+def test_run_status_shows_each_planned_run_evaluated_resumable_or_not_started(status_runs, tmp_path):
+    from analysis import run_status
+
+    plan = _plan(tmp_path / "plan.yaml", [
+        {"issue": 11, "title": "Table 4.5", "experiment": "table_4_5", "env": "slope", "method": ["cpg_mod", "cpg"],
+         "seed": [0, 1]}])
+    markdown, rows = run_status.build_status([status_runs], plan)
+    by_cell = {(r["method"], r["seed"]): r for r in rows}
+    assert list(by_cell) == [("cpg_mod", 0), ("cpg_mod", 1), ("cpg", 0), ("cpg", 1)]
+    done = by_cell[("cpg_mod", 0)]
+    # the preset's own directory wins over the longer copy under budget_1e7/
+    assert (done["state"], done["run_dir"], done["timesteps"], done["hours_left"]) == (
+        "evaluated", "table_4_5/slope-cpg_mod/seed=0", 1024, 0.0)
+    assert done["evaluation"].startswith("deterministic ") and "/" in done["evaluation"]
+    resumable = by_cell[("cpg_mod", 1)]
+    speed = (134.6 + 100.0 + 134.6) / 3  # the blind slope PPO runs' mean steps/s (meta.json)
+    assert resumable["state"] == "resumable at 2,048" and resumable["budget"] == 4096
+    assert resumable["hours_left"] == pytest.approx((4096 - 2048) / speed / 3600)
+    fresh = by_cell[("cpg", 0)]
+    assert fresh["state"] == "not started" and fresh["budget"] == 5_000_000  # experiment=table_4_5's budget
+    # the preset sees, the fixture's runs are blind: the slope PPO speed stands in, marked as an estimate
+    assert fresh["hours_left"] == pytest.approx(5_000_000 / speed / 3600) and fresh["speed_estimated"]
+    assert not resumable["speed_estimated"]
+    assert "issue 11: 1 of 4 evaluated" in markdown
+
+
+def test_run_status_cli_writes_its_table_and_names_a_malformed_plan(status_runs, tmp_path, capsys):
+    from analysis import run_status
+
+    plan = _plan(tmp_path / "plan.yaml", [{"issue": 14, "title": "SAC", "experiment": "offpolicy", "env": "slope",
+                                           "method": "cpg_mod", "algo": "sac", "seed": 0}])
+    out = tmp_path / "out"
+    assert run_status.main([str(status_runs), "--plan", str(plan), "--out", str(out)]) == 0
+    table = pd.read_csv(out / "run_status.csv")
+    assert table[["state", "budget"]].values.tolist() == [["not started", 1_000_000]]
+    assert table["hours_left"].isna().all()  # no SAC run measured anywhere: no estimate
+    assert "| 14 | SAC | cpg_mod | sac | 0 | not started |" in (out / "run_status.md").read_text()
+    bad = _plan(tmp_path / "bad.yaml", [{"issue": 11, "title": "no seed", "experiment": "table_4_5", "env": "slope",
+                                         "method": "cpg"}])
+    with pytest.raises(SystemExit):
+        run_status.main([str(status_runs), "--plan", str(bad), "--out", str(out)])
+    assert "entry 1 (no seed): missing seed" in capsys.readouterr().err

@@ -1,0 +1,64 @@
+# The runs the open issues ask for, one entry per grid (every combination of its lists is a cell).
+# `python analysis/make_tables.py` writes analysis/out/run_status.md from it: for each cell the run
+# directory under multirun/ whose config matches (experiment_name, env.name, method.name,
+# algo.name, seed), how far it trained, what its evaluation gave, and the hours of training left at
+# the speed measured for such runs here. Keys: issue, title, experiment, env, method, algo (default
+# ppo), seed; env, method, algo and seed take a value or a list.
+
+- issue: 11
+  title: Table 4.7 (Table 4.6 values, vision, 5e6 steps)
+  experiment: table_4_7
+  env: slope
+  method: [cpg, cpg_mod]
+  seed: [0, 1, 2]
+- issue: 11
+  title: Table 4.7 (Table 4.6 values, vision, 5e6 steps)
+  experiment: table_4_7
+  env: slope
+  method: direct
+  seed: 0
+- issue: 11
+  title: Table 4.5 (Table 4.4 values, vision, 5e6 steps)
+  experiment: table_4_5
+  env: slope
+  method: [direct, cpg, cpg_mod]
+  seed: 0
+- issue: 11
+  title: vision ablation (Table 4.7's PPO+CPG+mod, env.vision=false)
+  experiment: vision_ablation
+  env: slope
+  method: cpg_mod
+  seed: [0, 1, 2]
+- issue: 11
+  title: Table 4.7 in the thesis code's slope env (ablation=code_env_slope)
+  experiment: table_4_7_code_env
+  env: slope
+  method: [cpg, cpg_mod]
+  seed: [0, 1, 2]
+- issue: 11
+  title: vision ablation in the thesis code's slope env
+  experiment: vision_ablation_code_env
+  env: slope
+  method: cpg_mod
+  seed: [0, 1, 2]
+- issue: 14
+  title: SAC and TD3, plain PPO+CPG+mod setup (1e6 steps)
+  experiment: offpolicy
+  env: plain
+  method: cpg_mod
+  algo: [sac, td3]
+  seed: [0, 1]
+- issue: 14
+  title: SAC and TD3, plain direct (1e6 steps)
+  experiment: offpolicy
+  env: plain
+  method: direct
+  algo: [sac, td3]
+  seed: 0
+- issue: 14
+  title: SAC and TD3, slope PPO+CPG+mod setup with vision (1e6 steps)
+  experiment: offpolicy
+  env: slope
+  method: cpg_mod
+  algo: [sac, td3]
+  seed: 0
