@@ -35,6 +35,8 @@ def describe(settings: dict[str, Any]) -> str:
         parts.append(f"energy_weight={reward['energy_weight']:g}")
     if reward.get("v_max_mps") is not None:
         parts.append(f"v_max_mps={reward['v_max_mps']:g}")
+    if settings.get("latent", "live") != "live":
+        parts.append(f"latent={settings['latent']}")
     return ", ".join(parts) or "none"
 
 

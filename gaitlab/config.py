@@ -29,6 +29,7 @@ RESIDUAL_MAPPINGS = ("code", "centred")
 START_POSES = ("pattern", "stand")
 EVAL_POLICIES = ("deterministic", "stochastic", "expected")
 EVAL_MODELS = ("best", "final")
+EVAL_LATENTS = ("live", "reset_only", "mean")
 # Keys that change how a training run is executed (speed, logging), not what it learns from:
 # a run may resume under other values, and analysis pools runs that differ in them. One of
 # them moves the numbers all the same: train.update_threads reorders the update's float sums,
@@ -616,6 +617,11 @@ class EvalConfig:
     # task=evaluate: write eval*/ and evaluation.json here instead of into the run directory
     # (the shipped policies of conf/policy/ do, so committed runs stay untouched)
     out_dir: Optional[str] = None
+    # What a vision policy's latent is during the trials (beyond the thesis: does the policy use
+    # what it sees?): live (refreshed every env.latent_every_steps, as trained), reset_only (the
+    # first image's latent held for the whole trial) or mean (VecNormalize's running mean of the
+    # training latents, i.e. the normalised latent set to 0: no image information at all)
+    latent: str = "live"
 
     def __post_init__(self) -> None:
         _require(self.episodes > 0, "eval.episodes", f"must be positive, got {self.episodes}")
@@ -624,6 +630,7 @@ class EvalConfig:
             _require(policy in EVAL_POLICIES, "eval.extra_policies", f"unknown policy {policy!r}; choose from {EVAL_POLICIES}")
         _require(self.model in EVAL_MODELS, "eval.model", f"unknown model {self.model!r}; choose best or final")
         _require(self.n_workers > 0, "eval.n_workers", "must be positive (trials run in that many processes)")
+        _require(self.latent in EVAL_LATENTS, "eval.latent", f"unknown latent {self.latent!r}; choose from {EVAL_LATENTS}")
         if self.tag is not None:
             _require(bool(re.fullmatch(r"[A-Za-z0-9_.-]+", self.tag)), "eval.tag",
                      f"must be a plain name (letters, digits, _ . -), got {self.tag!r}")

@@ -163,6 +163,20 @@ def _trace_frame(trace: tuple[np.ndarray, list[str]]) -> pd.DataFrame:
     return frame[TRACE_COLUMNS]
 
 
+NEVER = 2**62  # env.latent_every_steps for eval.latent=reset_only: no refresh after reset
+
+
+def without_latent(act: ActionFn, latent_dim: int) -> ActionFn:
+    """``act`` on observations whose last ``latent_dim`` entries (the normalised latent) are 0:
+    VecNormalize's running mean of the latents the policy trained on (``eval.latent=mean``)."""
+    def blind(obs: np.ndarray) -> np.ndarray:
+        obs = np.array(obs, copy=True)
+        obs[..., -latent_dim:] = 0.0
+        return act(obs)
+
+    return blind
+
+
 class TrialRunner:
     """One evaluation env and policy; runs trials by index (in this or a worker process)."""
 
@@ -179,6 +193,8 @@ class TrialRunner:
                 f"the env gives {self.env.observation_space.shape}; evaluate with the run's own config"
             )
         self.act = action_fn(model, policy)
+        if cfg.eval.latent == "mean":
+            self.act = without_latent(self.act, cfg.env.latent_dim)
         self.seed_base = cfg.eval.seed_base
 
     def __call__(self, trial: int):
@@ -268,9 +284,15 @@ def trials_summary(trials: pd.DataFrame, root: Path, policy: str, model_choice: 
 
 def evaluation_env(cfg: Config):
     """The env config trials run in: the run's, with ``eval.time_limit_s``, without its corridor
-    if ``eval.ignore_corridor``, and with the robustness settings ``eval.noise`` /
-    ``eval.randomize`` / ``eval.push`` in place of the training ones."""
+    if ``eval.ignore_corridor``, with the latent computed at reset only if ``eval.latent=reset_only``,
+    and with the robustness settings ``eval.noise`` / ``eval.randomize`` / ``eval.push`` in place
+    of the training ones."""
     env_cfg = cfg.env
+    if cfg.eval.latent != "live" and not env_cfg.vision:
+        raise ConfigError(f"eval.latent={cfg.eval.latent}: the run has no vision (env.vision=false), so no latent "
+                          f"to hold or blank; use eval.latent=live")
+    if cfg.eval.latent == "reset_only":
+        env_cfg = dataclasses.replace(env_cfg, latent_every_steps=NEVER)
     if cfg.eval.time_limit_s is not None:
         env_cfg = dataclasses.replace(env_cfg, eval_time_limit_s=cfg.eval.time_limit_s)
     if cfg.eval.ignore_corridor:
@@ -289,11 +311,12 @@ ALGORITHM_POLICIES = {"ppo": ("deterministic", "stochastic", "expected"), "sac":
 
 
 def perturbation_settings(cfg: Config) -> dict[str, Any]:
-    """The noise, randomisation and push the trials run under (after ``evaluation_env``), and
-    the corridor that ends them (null: none)."""
+    """The noise, randomisation and push the trials run under (after ``evaluation_env``), the
+    corridor that ends them (null: none) and what the policy's latent is (``eval.latent``)."""
     env_cfg = evaluation_env(cfg)
     settings: dict[str, Any] = {key: dataclasses.asdict(getattr(env_cfg, key)) for key in ("noise", "randomize", "push")}
     settings["corridor_half_width_m"] = env_cfg.corridor_half_width_m
+    settings["latent"] = cfg.eval.latent
     return settings
 
 

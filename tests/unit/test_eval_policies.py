@@ -1,4 +1,5 @@
-"""Evaluation policies: the expected clipped action (closed form) and the evaluation order."""
+"""Evaluation policies: the expected clipped action (closed form), the evaluation order, and
+the latent ablations of eval.latent."""
 
 import numpy as np
 import pytest
@@ -52,3 +53,63 @@ def test_a_worker_that_cannot_load_the_run_fails_the_evaluation_instead_of_respa
     done = subprocess.run([sys.executable, "-c", script, str(tmp_path)], capture_output=True, text=True, timeout=120)
     assert done.returncode != 0
     assert "ConfigError" in done.stderr and "has not finished training" in done.stderr
+
+
+class CountingLatent:
+    """A latent source that counts its calls and returns the call number in every entry."""
+
+    def __init__(self, dim: int = 16) -> None:
+        self.calls, self.dim = 0, dim
+
+    def __call__(self, client, state):
+        self.calls += 1
+        return np.full(self.dim, float(self.calls))
+
+
+def _latent_calls(latent: str, steps: int = 120) -> tuple[int, np.ndarray]:
+    import dataclasses
+
+    from gaitlab.envs.locomotion import LocomotionEnv
+    from gaitlab.learn.evaluate import evaluation_env
+
+    cfg = load_config(["env=slope", "method=cpg_mod", f"eval.latent={latent}"])
+    cfg = dataclasses.replace(cfg, env=evaluation_env(cfg))
+    source = CountingLatent(cfg.env.latent_dim)
+    env = LocomotionEnv(cfg, latent_source=source, evaluation=True)
+    try:
+        env.reset(seed=0)
+        for _ in range(steps):
+            obs, _, terminated, truncated, _ = env.step(np.zeros(env.action_space.shape))
+            assert not (terminated or truncated)
+        return source.calls, obs[-cfg.env.latent_dim:]
+    finally:
+        env.close()
+
+
+def test_reset_only_latent_is_the_first_images_for_the_whole_trial():
+    assert load_config(["env=slope"]).env.latent_every_steps == 50  # the thesis's refresh period
+    calls, latent = _latent_calls("live")
+    assert calls == 1 + 120 // 50 and np.all(latent == 3.0)  # reset, then steps 50 and 100
+    calls, latent = _latent_calls("reset_only")
+    assert calls == 1 and np.all(latent == 1.0)
+
+
+def test_mean_latent_zeroes_only_the_normalised_latent_and_leaves_the_caller_s_array_alone():
+    from gaitlab.learn.evaluate import without_latent
+
+    seen = []
+    blind = without_latent(lambda obs: seen.append(obs) or obs[:2], latent_dim=3)
+    obs = np.arange(1.0, 8.0)[None]  # one env: 4 state entries, then a 3-d latent
+    blind(obs)
+    assert seen[0].tolist() == [[1.0, 2.0, 3.0, 4.0, 0.0, 0.0, 0.0]]
+    assert obs.tolist() == [[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]]
+
+
+def test_latent_ablation_of_a_blind_run_or_an_unknown_mode_is_a_config_error():
+    from gaitlab.config import ConfigError
+    from gaitlab.learn.evaluate import evaluation_env
+
+    with pytest.raises(ConfigError, match="eval.latent=mean: the run has no vision"):
+        evaluation_env(load_config(["env=plain", "eval.latent=mean"]))
+    with pytest.raises(ConfigError, match="eval.latent"):
+        load_config(["eval.latent=shuffled"])
