@@ -114,13 +114,13 @@ hydra:
     - hydra.mode=MULTIRUN
     task:
     - experiment=table_3_2
-    - vae=table_3_2_row5
+    - vae=table_3_2_row6
     - vae.epochs=100
     - vae.progress_bar=false
   job:
     name: gaitlab
     chdir: false
-    override_dirname: experiment=table_3_2,vae.epochs=100,vae.progress_bar=false,vae=table_3_2_row5
+    override_dirname: experiment=table_3_2,vae.epochs=100,vae.progress_bar=false,vae=table_3_2_row6
     id: ???
     num: ???
     config_name: config
@@ -151,7 +151,7 @@ hydra:
       policy: null
       experiment: table_3_2
       collect: default
-      vae: table_3_2_row5
+      vae: table_3_2_row6
       algo: ppo
       method: cpg
       env: plain
@@ -397,6 +397,7 @@ eval:
   inherit_perturbations: true
   tag: null
   out_dir: null
+  latent: live
 rollout:
   time_limit_s: null
 bench:
@@ -454,13 +455,13 @@ collect:
   lookahead_m: 1.0
   progress_bar: true
 vae:
-  name: table_3_2_row5
+  name: table_3_2_row6
   checkpoint: models/vae/encoder.pt
   data_dir: data/vae_images
   out_dir: multirun/table_3_2/${vae.name}/seed=${seed}
   export_dir: null
   latent_dim: 16
-  output_activation: sigmoid
+  output_activation: tanh
   leaky_relu_slope: 0.01
   train_images: 448
   val_images: 64

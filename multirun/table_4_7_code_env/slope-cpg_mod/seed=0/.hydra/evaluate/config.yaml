@@ -195,10 +195,8 @@ train:
   video_height_px: 180
 eval:
   episodes: 50
-  deterministic: true
-  extra_policies:
-  - stochastic
-  - expected
+  deterministic: false
+  extra_policies: []
   model: best
   seed_base: 1000000
   time_limit_s: null
@@ -227,8 +225,9 @@ eval:
     - 6.0
     direction_deg: 90.0
   inherit_perturbations: true
-  tag: null
+  tag: latent_mean
   out_dir: null
+  latent: mean
 rollout:
   time_limit_s: null
 bench:

@@ -1,3 +1,6 @@
 - task=evaluate
+- perturb=latent_mean
 - run_dir='multirun/table_4_7_code_env/slope-cpg_mod/seed=0'
+- eval.deterministic=false
+- eval.extra_policies=[]
 - eval.n_workers=1
