@@ -225,9 +225,9 @@ eval:
     - 6.0
     direction_deg: 90.0
   inherit_perturbations: true
-  tag: latent_mean
+  tag: latent_reset_only
   out_dir: null
-  latent: mean
+  latent: reset_only
 rollout:
   time_limit_s: null
 bench:
