@@ -41,9 +41,14 @@ def describe(settings: dict[str, Any]) -> str:
 
 
 def training_setting(run: Run) -> str:
-    """What the run trained under, in the same words: its perturbations and the reward terms
-    beyond the thesis's (an energy-weighted run is not pooled with the default one)."""
-    return describe({key: run.get(f"env.{key}") or {} for key in ("noise", "randomize", "push", "reward")})
+    """What the run trained under, in the same words: its ablation row when it has one (a run in
+    the thesis code's env, ``variant=code_env_slope``, is not pooled with gaitlab's), then its
+    perturbations and the reward terms beyond the thesis's (nor is an energy-weighted run)."""
+    setting = describe({key: run.get(f"env.{key}") or {} for key in ("noise", "randomize", "push", "reward")})
+    variant = str(run.get("variant", "default") or "default")
+    if variant == "default":
+        return setting
+    return f"ablation={variant}" + ("" if setting == "none" else f", {setting}")
 
 
 def robustness_rows(loaded: Sequence[Run], by_seed: bool = False) -> list[dict[str, Any]]:

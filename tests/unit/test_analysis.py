@@ -265,6 +265,16 @@ def test_robustness_training_setting_names_reward_terms_so_energy_runs_stay_apar
         == "imu_angle_std_rad=0.05, energy_weight=5, v_max_mps=1.2"
 
 
+def test_robustness_rows_keep_a_run_of_an_ablation_row_apart_from_the_default_run_of_its_seed(tmp_path):
+    # table_4_7_code_env's runs (variant code_env_slope) are Table 4.7 runs of another env: not to be pooled
+    _copy_run("table_4_3/plain-cpg_mod/seed=0", tmp_path / "table_4_3" / "plain-cpg_mod" / "seed=0")
+    code_env = _copy_run("table_4_3/plain-cpg_mod/seed=0", tmp_path / "table_4_3_code_env" / "plain-cpg_mod" / "seed=0")
+    _edit_config(code_env, "variant", "code_env_mod")
+    rows = [r for r in robustness.robustness_rows(collect.load_runs([tmp_path])) if r["evaluation"] == "imu_noise"]
+    assert sorted(r["trained_with"] for r in rows if r["policy"] == "deterministic") == ["ablation=code_env_mod", "none"]
+    assert {r["seeds"] for r in rows} == {"0"} and {r["trials"] for r in rows} == {3}
+
+
 def test_issue_13_runs_are_paired_with_the_default_run_of_their_seed_and_policy(tmp_path):
     header = "trial,seed,final_x_m,final_y_m,reached_goal,goal_time_s,fell,duration_s,return,cost_of_transport\n"
     default = _copy_run("table_4_3/plain-cpg_mod/seed=0", tmp_path / "table_4_3" / "plain-cpg_mod" / "seed=0")
