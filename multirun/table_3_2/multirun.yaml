@@ -114,13 +114,13 @@ hydra:
     - hydra.mode=MULTIRUN
     task:
     - experiment=table_3_2
-    - vae=table_3_2_row6
+    - vae=table_3_2_row7
     - vae.epochs=100
     - vae.progress_bar=false
   job:
     name: gaitlab
     chdir: false
-    override_dirname: experiment=table_3_2,vae.epochs=100,vae.progress_bar=false,vae=table_3_2_row6
+    override_dirname: experiment=table_3_2,vae.epochs=100,vae.progress_bar=false,vae=table_3_2_row7
     id: ???
     num: ???
     config_name: config
@@ -151,7 +151,7 @@ hydra:
       policy: null
       experiment: table_3_2
       collect: default
-      vae: table_3_2_row6
+      vae: table_3_2_row7
       algo: ppo
       method: cpg
       env: plain
@@ -455,7 +455,7 @@ collect:
   lookahead_m: 1.0
   progress_bar: true
 vae:
-  name: table_3_2_row6
+  name: table_3_2_row7
   checkpoint: models/vae/encoder.pt
   data_dir: data/vae_images
   out_dir: multirun/table_3_2/${vae.name}/seed=${seed}
@@ -467,11 +467,11 @@ vae:
   val_images: 64
   hflip_p: 0.5
   vflip_p: 0.5
-  lr: 0.0005
+  lr: 0.005
   batch_size: 16
   kld_weight: 0.00025
   epochs: 100
   grid_images: 8
-  seed_offset: 0
+  seed_offset: 1
   torch_threads: 1
   progress_bar: false
