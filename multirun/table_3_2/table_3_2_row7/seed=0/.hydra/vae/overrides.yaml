@@ -1,0 +1,4 @@
+- vae=table_3_2_row7
+- experiment=table_3_2
+- vae.epochs=100
+- vae.progress_bar=False
