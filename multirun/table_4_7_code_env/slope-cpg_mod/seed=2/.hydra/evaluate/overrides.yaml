@@ -1,0 +1,6 @@
+- task=evaluate
+- perturb=latent_reset_only
+- run_dir='multirun/table_4_7_code_env/slope-cpg_mod/seed=2'
+- eval.deterministic=false
+- eval.extra_policies=[]
+- eval.n_workers=1
