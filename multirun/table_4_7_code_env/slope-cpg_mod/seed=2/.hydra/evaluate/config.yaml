@@ -225,9 +225,9 @@ eval:
     - 6.0
     direction_deg: 90.0
   inherit_perturbations: true
-  tag: latent_reset_only
+  tag: latent_mean
   out_dir: null
-  latent: reset_only
+  latent: mean
 rollout:
   time_limit_s: null
 bench:

@@ -113,7 +113,7 @@ hydra:
     - hydra.mode=RUN
     task:
     - task=evaluate
-    - perturb=latent_reset_only
+    - perturb=latent_mean
     - run_dir='multirun/table_4_7_code_env/slope-cpg_mod/seed=2'
     - eval.deterministic=false
     - eval.extra_policies=[]
@@ -121,7 +121,7 @@ hydra:
   job:
     name: gaitlab
     chdir: false
-    override_dirname: eval.deterministic=false,eval.extra_policies=[],eval.n_workers=1,perturb=latent_reset_only,run_dir='multirun/table_4_7_code_env/slope-cpg_mod/seed=2',task=evaluate
+    override_dirname: eval.deterministic=false,eval.extra_policies=[],eval.n_workers=1,perturb=latent_mean,run_dir='multirun/table_4_7_code_env/slope-cpg_mod/seed=2',task=evaluate
     id: ???
     num: ???
     config_name: config
@@ -148,7 +148,7 @@ hydra:
       provider: schema
     output_dir: /work/main/multirun/table_4_7_code_env/slope-cpg_mod/seed=2
     choices:
-      perturb: latent_reset_only
+      perturb: latent_mean
       policy: null
       experiment: null
       collect: default

@@ -1,5 +1,5 @@
 - task=evaluate
-- perturb=latent_reset_only
+- perturb=latent_mean
 - run_dir='multirun/table_4_7_code_env/slope-cpg_mod/seed=2'
 - eval.deterministic=false
 - eval.extra_policies=[]
