@@ -488,6 +488,10 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
         markdown = slope_screen.screen_markdown(rows)
         write(out, "slope_screen", markdown, rows)
         sections.append(markdown)
+        summary = slope_screen.seed_summary(rows)
+        markdown = slope_screen.seed_summary_markdown(summary)
+        write(out, "slope_screen_seeds", markdown, summary)
+        sections.append(markdown)
 
     rows = training_episodes.episode_rows(loaded, episode_bucket)
     if rows:

@@ -20,6 +20,7 @@ from typing import Any, Optional, Sequence
 import pandas as pd
 
 from analysis import collect
+from analysis.ablation import seeds_fisher_p
 from analysis.collect import Run
 from analysis.formatting import fmt, fmt_int, markdown_table
 from analysis.training_episodes import slope_training_runs
@@ -32,6 +33,9 @@ BUNDLE = (("ablation_slope", "code_env_slope"), (SCREEN_EXPERIMENT, "code_env_sl
 GAITLAB = (("table_4_7", "default"), (SCREEN_EXPERIMENT, "default"))
 ROLES = {"bundle": "all five switches (code_env_slope)", "gaitlab": "none (gaitlab's slope defaults, Table 4.7)"}
 WINDOW_STEPS = 500_000
+# a seed "escaped" the fall-at-the-start basin when fewer than half of its window's episodes fell
+# (Table 4.7's seed 0 fell in 95 %, code_env_slope's learning seeds 0 and 2 in 28 % and 18 %)
+ESCAPE_FELL_SHARE = 0.5
 CURVE_BUCKET_STEPS = 100_000
 
 
@@ -170,6 +174,48 @@ def screen_markdown(rows: Sequence[dict[str, Any]]) -> str:
                         note])
 
 
+def escaped(row: dict[str, Any], fell_share: float = ESCAPE_FELL_SHARE) -> bool:
+    """Whether a screen row's seed left the fall basin: fewer than ``fell_share`` of its window's episodes fell."""
+    return bool(row["episodes"]) and row["fell_share"] < fell_share
+
+
+def seed_summary(rows: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL_SHARE) -> list[dict[str, Any]]:
+    """Per screen row (the references first): its seeds, how many escaped the fall basin, and the
+    two-sided Fisher exact p of that count against the bundle's (seeds are the unit)."""
+    by_row: dict[str, list[dict[str, Any]]] = {}
+    for row in rows:
+        by_row.setdefault(row["row"], []).append(row)
+    order = [ROLES["bundle"], ROLES["gaitlab"]]
+    labels = [r for r in order if r in by_row] + sorted(r for r in by_row if r not in order)
+    bundle = by_row.get(ROLES["bundle"], [])
+    bundle_escaped = sum(escaped(r, fell_share) for r in bundle)
+    summary = []
+    for label in labels:
+        members = sorted(by_row[label], key=lambda r: r["seed"])
+        count = sum(escaped(r, fell_share) for r in members)
+        p = (seeds_fisher_p(count, len(members), bundle_escaped, len(bundle))
+             if bundle and label != ROLES["bundle"] else math.nan)
+        summary.append({"row": label, "seeds": ", ".join(str(r["seed"]) for r in members),
+                        "escaped_seeds": ", ".join(str(r["seed"]) for r in members if escaped(r, fell_share)),
+                        "escaped": count, "n_seeds": len(members),
+                        "mean_final_x_m": float(pd.Series([r["mean_final_x_m"] for r in members]).mean()),
+                        "fisher_p_vs_bundle": p})
+    return summary
+
+
+def seed_summary_markdown(summary: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL_SHARE) -> str:
+    """Markdown of :func:`seed_summary`."""
+    headers = ["Row", "Seeds", "Escaped the fall basin", "Seeds escaped", "Mean final x over seeds [m]",
+               "Fisher p vs the bundle"]
+    body = [[r["row"], r["seeds"], f"{r['escaped']}/{r['n_seeds']}", r["escaped_seeds"] or "—", fmt(r["mean_final_x_m"]),
+             "—" if math.isnan(r["fisher_p_vs_bundle"]) else fmt(r["fisher_p_vs_bundle"], 2)] for r in summary]
+    note = (f"A seed escaped when fewer than {100 * fell_share:.0f} % of the training episodes of its window fell "
+            f"(the per-seed table above). Fisher p: two-sided exact test of the escaped counts against the bundle's, "
+            f"seeds as the unit.")
+    return "\n\n".join(["### Slope env screen over seeds: how often each row escapes the fall basin",
+                        markdown_table(headers, body), note])
+
+
 def screen_curves(loaded: Sequence[Run], bucket_steps: int = CURVE_BUCKET_STEPS) -> list[dict[str, Any]]:
     """Per screen run and reference: its ``role`` (bundle, gaitlab or row), ``label``, ``seed`` and
     ``curve``, the mean final x of its training episodes per ``bucket_steps`` up to the screen's
@@ -187,5 +233,6 @@ def screen_curves(loaded: Sequence[Run], bucket_steps: int = CURVE_BUCKET_STEPS)
     return curves
 
 
-__all__ = ["SCREEN_EXPERIMENT", "WINDOW_STEPS", "kept_share", "screen_curves", "screen_groups", "screen_markdown",
+__all__ = ["ESCAPE_FELL_SHARE", "SCREEN_EXPERIMENT", "WINDOW_STEPS", "escaped", "kept_share", "seed_summary",
+           "seed_summary_markdown", "screen_curves", "screen_groups", "screen_markdown",
            "screen_rows", "window_numbers"]

@@ -746,3 +746,35 @@ def test_run_status_cli_writes_its_table_and_names_a_malformed_plan(status_runs,
     with pytest.raises(SystemExit):
         run_status.main([str(status_runs), "--plan", str(bad), "--out", str(out)])
     assert "entry 1 (no seed): missing seed" in capsys.readouterr().err
+
+
+def test_the_screen_counts_per_row_the_seeds_that_left_the_fall_basin_and_tests_them_against_the_bundle(
+        slope_screen_runs, tmp_path):
+    screen = slope_screen_runs / "ablation_slope_screen"
+    own = {"experiment_name": "ablation_slope_screen", "train.total_timesteps": 4000, "seed": 1}
+    _slope_copy(screen / "code_env_slope" / "slope-cpg_mod" / "seed=1", {**own, "variant": "code_env_slope",
+                "env.start_pose": "stand"}, "1,100,1.0,3000,6.0,False,False\n", timesteps=4000)
+    _slope_copy(screen / "code_env_slope_minus_stand" / "slope-cpg_mod" / "seed=1", {**own,
+                "variant": "code_env_slope_minus_stand", "env.start_pose": "pattern"},
+                "1,100,1.0,3000,1.5,False,True\n", timesteps=4000)
+    rows = slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000)
+    summary = {r["row"]: r for r in slope_screen.seed_summary(rows)}
+    bundle = summary["all five switches (code_env_slope)"]
+    gaitlab = summary["none (gaitlab's slope defaults, Table 4.7)"]
+    minus_stand = summary["code_env_slope_minus_stand"]
+    # window (2000, 4000]: the bundle's seeds fell in 0 of 2 and 0 of 1 episodes; gaitlab's seed 0 in
+    # 1 of 2 (half is not "fewer than half"); minus_stand's seed 0 in 1 of 2, seed 1 in 1 of 1
+    assert (bundle["escaped"], bundle["n_seeds"], bundle["escaped_seeds"]) == (2, 2, "0, 1")
+    assert (gaitlab["escaped"], gaitlab["n_seeds"]) == (0, 1) and (minus_stand["escaped"], minus_stand["seeds"]) == (0, "0, 1")
+    assert math.isnan(bundle["fisher_p_vs_bundle"])
+    # Fisher exact, [[0, 2], [2, 0]] and [[0, 1], [2, 0]]: each table's one more extreme arrangement is itself
+    assert minus_stand["fisher_p_vs_bundle"] == pytest.approx(1 / 3)
+    assert gaitlab["fisher_p_vs_bundle"] == pytest.approx(1 / 3)
+    assert minus_stand["mean_final_x_m"] == pytest.approx((2.5 + 1.5) / 2)
+    assert list(summary) == ["all five switches (code_env_slope)", "none (gaitlab's slope defaults, Table 4.7)",
+                             "code_env_slope_minus_stand"]
+    markdown = slope_screen.seed_summary_markdown(list(summary.values()))
+    assert "| code_env_slope_minus_stand | 0, 1 | 0/2 | — | 2.00 | 0.33 |" in markdown
+    make_tables.main([str(slope_screen_runs), "--out", str(tmp_path / "out")])
+    written = pd.read_csv(tmp_path / "out" / "slope_screen_seeds.csv").set_index("row")
+    assert written.loc["code_env_slope_minus_stand", "escaped"] == 0
