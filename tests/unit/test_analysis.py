@@ -659,14 +659,20 @@ def test_slope_screen_is_a_table_and_a_figure_and_a_missing_gap_gives_no_kept_sh
     assert math.isnan(slope_screen.kept_share(2.0, 1.0, 1.0)) and math.isnan(slope_screen.kept_share(2.0, 1.0, 3.0))
 
 
-def test_a_seed_without_long_runs_takes_the_screens_own_code_env_slope_row_as_its_bundle(slope_screen_runs):
-    screen = slope_screen_runs / "ablation_slope_screen"
+def _screen_seed_1(root: Path) -> None:
+    """Seed 1 of the screen with no long runs: its own code_env_slope row (one episode, 6 m, standing)
+    and a minus_stand row (one episode, 1.5 m, fell), both ending at 3,000 of a 4,000-step budget."""
+    screen = root / "ablation_slope_screen"
     own = {"experiment_name": "ablation_slope_screen", "train.total_timesteps": 4000, "seed": 1}
     _slope_copy(screen / "code_env_slope" / "slope-cpg_mod" / "seed=1", {**own, "variant": "code_env_slope",
                 "env.start_pose": "stand"}, "1,100,1.0,3000,6.0,False,False\n", timesteps=4000)
     _slope_copy(screen / "code_env_slope_minus_stand" / "slope-cpg_mod" / "seed=1", {**own,
                 "variant": "code_env_slope_minus_stand", "env.start_pose": "pattern"},
                 "1,100,1.0,3000,1.5,False,True\n", timesteps=4000)
+
+
+def test_a_seed_without_long_runs_takes_the_screens_own_code_env_slope_row_as_its_bundle(slope_screen_runs):
+    _screen_seed_1(slope_screen_runs)
     rows = [r for r in slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000) if r["seed"] == 1]
     assert [r["row"] for r in rows] == ["all five switches (code_env_slope)", "code_env_slope_minus_stand"]
     assert rows[0]["run"] == "ablation_slope_screen/code_env_slope/slope-cpg_mod/seed=1"
@@ -750,13 +756,7 @@ def test_run_status_cli_writes_its_table_and_names_a_malformed_plan(status_runs,
 
 def test_the_screen_counts_per_row_the_seeds_that_left_the_fall_basin_and_tests_them_against_the_bundle(
         slope_screen_runs, tmp_path):
-    screen = slope_screen_runs / "ablation_slope_screen"
-    own = {"experiment_name": "ablation_slope_screen", "train.total_timesteps": 4000, "seed": 1}
-    _slope_copy(screen / "code_env_slope" / "slope-cpg_mod" / "seed=1", {**own, "variant": "code_env_slope",
-                "env.start_pose": "stand"}, "1,100,1.0,3000,6.0,False,False\n", timesteps=4000)
-    _slope_copy(screen / "code_env_slope_minus_stand" / "slope-cpg_mod" / "seed=1", {**own,
-                "variant": "code_env_slope_minus_stand", "env.start_pose": "pattern"},
-                "1,100,1.0,3000,1.5,False,True\n", timesteps=4000)
+    _screen_seed_1(slope_screen_runs)
     rows = slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000)
     summary = {r["row"]: r for r in slope_screen.seed_summary(rows)}
     bundle = summary["all five switches (code_env_slope)"]
