@@ -54,6 +54,30 @@ def has_cpg_trace(run: Run) -> bool:
     return run.get("method.name") in CPG_METHODS and (RunPaths(run.root).eval_dir(run.evaluation) / "trace.csv").exists()
 
 
+def untraced_evaluations(groups: Sequence[Group], env: Optional[str] = None) -> list[str]:
+    """``<run dir> (<policy>)`` of every CPG evaluation in ``groups`` that has its trials but no
+    trace.csv here: .gitignore keeps some traces on the machine that ran the evaluation, so a
+    clone's gait tables leave those rows out (re-evaluating the run writes the trace again).
+    ``env``: only runs of that ``env.name``."""
+    return sorted({f"{run_dir_label(run)} ({run.policy})" for group in groups for run in group.runs
+                   if run.get("method.name") in CPG_METHODS and env in (None, run.get("env.name"))
+                   and (RunPaths(run.root).eval_dir(run.evaluation) / "trials.csv").exists()
+                   and not has_cpg_trace(run)})
+
+
+def untraced_note(untraced: Sequence[str]) -> str:
+    """The sentence a gait table adds when evaluations were left out for want of their trace."""
+    if not untraced:
+        return ""
+    per_directory: dict[str, int] = {}
+    for label in untraced:
+        top = label.split("/", 1)[0]
+        per_directory[top] = per_directory.get(top, 0) + 1
+    counts = ", ".join(f"{top} {n}" for top, n in sorted(per_directory.items()))
+    return (f" Left out for want of their recorded trial (trace.csv, kept local by .gitignore on the machine that "
+            f"evaluated them; re-evaluating a run writes it again): {len(untraced)} evaluation(s), {counts}.")
+
+
 def cpg_bounds(run: Run) -> tuple[np.ndarray, np.ndarray]:
     """(low, high) of the CPG parameters the run's policy could command (its freq/duty ranges)."""
     defaults = CPGConfig()  # saved configs older than a key get its default, as the runs did
@@ -109,8 +133,8 @@ def gait_rows(groups: Sequence[Group]) -> list[dict[str, Any]]:
     return rows_for(groups, gait_row)
 
 
-def gaits_markdown(rows: Sequence[dict[str, Any]]) -> str:
-    """Markdown of the gaits table."""
+def gaits_markdown(rows: Sequence[dict[str, Any]], untraced: Sequence[str] = ()) -> str:
+    """Markdown of the gaits table (``untraced``: evaluations left out, :func:`untraced_evaluations`)."""
     headers = ["Run", "Method", "Policy", "Success", "Mean |y| [m]", "Failed trials end [s]",
                "Speed [m/s]", "f [Hz]", "A_h", "A_st", "A_sw", "d", "o_h", "o_k", "Stride [m]", "On a bound"]
     body = [[r["run_dir"], r["method_label"], f"{r['policy']}, {r['model']}", f"{100 * r['success_rate']:.0f} %",
@@ -124,5 +148,5 @@ def gaits_markdown(rows: Sequence[dict[str, Any]]) -> str:
         f"run's cpg.freq_range and cpg.duty_range) from "
         f"a bound for at least {100 * ON_BOUND_SHARE:g} % of those steps. Success, drift and the median "
         "duration of the failed trials are over all trials of the evaluation."
-    )
+    ) + untraced_note(untraced)
     return "### Gaits of the evaluated CPG policies\n\n" + markdown_table(headers, body) + "\n\n" + note

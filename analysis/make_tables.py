@@ -465,15 +465,20 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
         write(out, "algorithms", markdown, rows)
         sections.append(markdown)
 
-    rows = gaits.gait_rows([g for key, groups in grouped.items() if key != "table_3_2" for g in groups])
+    policy_groups = [g for key, groups in grouped.items() if key != "table_3_2" for g in groups]
+    untraced = gaits.untraced_evaluations(policy_groups)
+    if untraced:
+        print(f"analysis: {len(untraced)} CPG evaluation(s) have no trace.csv here; the gait tables leave them out",
+              file=sys.stderr)
+    rows = gaits.gait_rows(policy_groups)
     if rows:
-        markdown = gaits.gaits_markdown(rows)
+        markdown = gaits.gaits_markdown(rows, untraced)
         write(out, "gaits", markdown, rows)
         sections.append(markdown)
 
-    rows = terrain_gaits.terrain_gait_rows([g for key, groups in grouped.items() if key != "table_3_2" for g in groups])
-    if rows:
-        markdown = terrain_gaits.terrain_gaits_markdown(rows)
+    rows = terrain_gaits.terrain_gait_rows(policy_groups)
+    if rows:  # plain runs never cross a ramp: only slope evaluations are missed
+        markdown = terrain_gaits.terrain_gaits_markdown(rows, gaits.untraced_evaluations(policy_groups, env="slope"))
         write(out, "terrain_gaits", markdown, rows)
         sections.append(markdown)
 

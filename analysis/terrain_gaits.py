@@ -19,7 +19,7 @@ import pandas as pd
 from analysis.collect import Group, Run, method_label
 from analysis.falls import FLAT, RAMP
 from analysis.formatting import fmt, markdown_table
-from analysis.gaits import cpg_bounds, has_cpg_trace, rows_for, run_dir_label, settled
+from analysis.gaits import cpg_bounds, has_cpg_trace, rows_for, run_dir_label, settled, untraced_note
 from gaitlab import cpg
 
 MIN_TERRAIN_S = 0.5  # a terrain needs this much of the settled trace (a quarter-stride at 2 Hz is 0.125 s)
@@ -79,8 +79,9 @@ def terrain_gait_rows(groups: Sequence[Group]) -> list[dict[str, Any]]:
     return rows_for(groups, terrain_gait_row)
 
 
-def terrain_gaits_markdown(rows: Sequence[dict[str, Any]]) -> str:
-    """Markdown of the flat-versus-ramp table: each parameter as 'flat → ramp (shift %)'."""
+def terrain_gaits_markdown(rows: Sequence[dict[str, Any]], untraced: Sequence[str] = ()) -> str:
+    """Markdown of the flat-versus-ramp table: each parameter as 'flat → ramp (shift %)'; ``untraced``:
+    evaluations left out for want of their trace (:func:`analysis.gaits.untraced_evaluations`)."""
     headers = ["Run", "Method", "Policy", "Energy weight", "Flat / ramp [s]", "Speed flat → ramp [m/s]",
                *cpg.PARAM_NAMES, "Largest shift"]
     body = [[r["run_dir"], r["method_label"], f"{r['policy']}, {r['model']}", fmt(r["energy_weight"], 1),
@@ -93,5 +94,5 @@ def terrain_gaits_markdown(rows: Sequence[dict[str, Any]]) -> str:
         "shift as a share of the parameter's Table 3.5 range. A gait that adapts to the ramps, as Figure 4.7 "
         "suggests, shows shifts of several per cent; one trial per row, so read a shift of a per cent or two as "
         f"noise. Runs that spend under {MIN_TERRAIN_S:g} s on either terrain (all plain runs) are left out."
-    )
+    ) + untraced_note(untraced)
     return "### Gait on platforms and on ramps\n\n" + markdown_table(headers, body) + "\n\n" + note

@@ -19,7 +19,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from analysis import (ablation, collect, falls, make_figures, make_tables, pairs, robustness, slope_screen,
+from analysis import (ablation, collect, falls, gaits, make_figures, make_tables, pairs, robustness, slope_screen,
                       training_episodes)
 
 REPO = Path(__file__).resolve().parents[2]
@@ -778,3 +778,19 @@ def test_the_screen_counts_per_row_the_seeds_that_left_the_fall_basin_and_tests_
     make_tables.main([str(slope_screen_runs), "--out", str(tmp_path / "out")])
     written = pd.read_csv(tmp_path / "out" / "slope_screen_seeds.csv").set_index("row")
     assert written.loc["code_env_slope_minus_stand", "escaped"] == 0
+
+
+def test_gait_tables_say_which_evaluations_they_leave_out_for_want_of_a_trace(tmp_path):
+    root = tmp_path / "multirun"
+    _copy_run("table_4_3/plain-cpg_mod/seed=0", root / "table_4_3" / "plain-cpg_mod" / "seed=0")
+    slope = _copy_run("table_4_7/slope-cpg_mod/seed=0", root / "table_4_7" / "slope-cpg_mod" / "seed=0")
+    (slope / "eval" / "trace.csv").unlink()  # as on a clone: .gitignore kept it on the evaluating machine
+    out = tmp_path / "out"
+    make_tables.main([str(root), "--out", str(out), *FIXTURE_ARGS])
+    gaits_table = (out / "gaits.md").read_text()
+    assert "| table_4_3/plain-cpg_mod/seed=0 |" in gaits_table and "| table_4_7/slope-cpg_mod/seed=0 |" not in gaits_table
+    assert "Left out for want of their recorded trial" in gaits_table and "1 evaluation(s), table_4_7 1." in gaits_table
+    groups = [g for groups in collect.group_runs(collect.load_runs([root])).values() for g in groups]
+    assert gaits.untraced_evaluations(groups) == ["table_4_7/slope-cpg_mod/seed=0 (deterministic)"]
+    assert gaits.untraced_evaluations(groups, env="plain") == []
+    assert gaits.untraced_note([]) == ""
