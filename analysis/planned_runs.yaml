@@ -3,7 +3,8 @@
 # directory under multirun/ whose config matches (experiment_name, env.name, method.name,
 # algo.name, seed), how far it trained, what its evaluation gave, and the hours of training left at
 # the speed measured for such runs here. Keys: issue, title, experiment, env, method, algo (default
-# ppo), seed; env, method, algo and seed take a value or a list.
+# ppo), seed, variant (optional: the ablation row, config.yaml's `variant`; without it any row
+# matches); env, method, algo, seed and variant take a value or a list.
 
 - issue: 11
   title: Table 4.7 (Table 4.6 values, vision, 5e6 steps)
@@ -35,6 +36,21 @@
   env: slope
   method: [cpg, cpg_mod]
   seed: [0, 1, 2]
+- issue: 11
+  title: slope screen, gaitlab's slope defaults (the brief's "which difference matters"; 1.5e6 steps)
+  experiment: ablation_slope_screen
+  env: slope
+  method: cpg_mod
+  variant: default
+  seed: [1, 2, 3]
+- issue: 11
+  title: slope screen, leave-one-out rows on the seeds where the bundle learned (1.5e6 steps)
+  experiment: ablation_slope_screen
+  env: slope
+  method: cpg_mod
+  variant: [code_env_slope_minus_stand, code_env_slope_minus_rates_world, code_env_slope_minus_abduction_free,
+            code_env_slope_minus_time_limit_terminal, code_env_slope_minus_segments_2_3]
+  seed: [0, 2]
 - issue: 11
   title: vision ablation in the thesis code's slope env
   experiment: vision_ablation_code_env

@@ -4,7 +4,8 @@
 
 Every run directory under the roots (finished or not: any directory with ``meta.json`` and
 ``config.yaml``) is matched to a planned cell by its config: ``experiment_name``, ``env.name``,
-``method.name``, ``algo.name`` and ``seed``. A cell shows its furthest run: evaluated (``done``),
+``method.name``, ``algo.name`` and ``seed`` (and ``variant``, the ablation row, where the cell names
+one). A cell shows its furthest run: evaluated (``done``),
 trained but not evaluated, or resumable from its newest checkpoint, with the training hours left
 at the mean speed of the runs of the same env, vision setting and algorithm measured here.
 """
@@ -31,7 +32,7 @@ from analysis.formatting import fmt_int, markdown_table  # noqa: E402
 from gaitlab import runs  # noqa: E402
 
 PLAN = Path(__file__).resolve().parent / "planned_runs.yaml"
-CELL_KEYS = ("experiment", "env", "method", "algo", "seed")
+CELL_KEYS = ("experiment", "env", "method", "algo", "seed", "variant")
 
 
 @dataclass(frozen=True)
@@ -45,6 +46,7 @@ class Cell:
     method: str
     algo: str
     seed: int
+    variant: Optional[str] = None  # the ablation row (config's ``variant``); None: any
 
 
 @dataclass
@@ -58,6 +60,7 @@ class RunState:
     method: str
     algo: str
     seed: int
+    variant: str
     done: bool
     status: str
     timesteps: int  # what a resume starts from: the newest checkpoint, or the trained steps
@@ -85,11 +88,11 @@ def load_plan(path: Path = PLAN) -> list[Cell]:
             raise ValueError(f"{path}: entry {number} ({entry.get('title', '?')}): "
                              + (f"missing {', '.join(missing)}" if missing else f"unknown keys {', '.join(unknown)}")
                              + f"; each entry takes issue, title and {', '.join(CELL_KEYS)}")
-        for env, method, algo, seed in itertools.product(
+        for env, method, algo, variant, seed in itertools.product(
                 _as_list(entry["env"]), _as_list(entry["method"]), _as_list(entry.get("algo", "ppo")),
-                _as_list(entry["seed"])):
+                _as_list(entry.get("variant")), _as_list(entry["seed"])):
             cells.append(Cell(int(entry["issue"]), str(entry["title"]), str(entry["experiment"]), str(env),
-                              str(method), str(algo), int(seed)))
+                              str(method), str(algo), int(seed), variant))
     return cells
 
 
@@ -114,7 +117,8 @@ def read_run(root: Path) -> Optional[RunState]:
     return RunState(
         root=root, experiment=str(_get(config, "experiment_name", "")), env=str(_get(config, "env.name", "")),
         vision=bool(_get(config, "env.vision", False)), method=str(_get(config, "method.name", "")),
-        algo=str(_get(config, "algo.name", "ppo")), seed=int(_get(config, "seed", 0)), done=runs.is_done(root),
+        algo=str(_get(config, "algo.name", "ppo")), seed=int(_get(config, "seed", 0)),
+        variant=str(_get(config, "variant", "default")), done=runs.is_done(root),
         status=str(meta.get("status", "")), timesteps=timesteps,
         budget=int(meta.get("total_timesteps") or _get(config, "train.total_timesteps", 0) or 0),
         steps_per_s=float(meta["mean_steps_per_s"]) if meta.get("mean_steps_per_s") else None,
@@ -169,11 +173,13 @@ def status_rows(cells: Sequence[Cell], states: Sequence[RunState], planned: dict
     cell's preset budget and vision setting."""
     rows = []
     for cell in cells:
-        matches = [s for s in states if s.key == (cell.experiment, cell.env, cell.method, cell.algo, cell.seed)]
+        matches = [s for s in states if s.key == (cell.experiment, cell.env, cell.method, cell.algo, cell.seed)
+                   and cell.variant in (None, s.variant)]
         state = max(matches, key=lambda s: _rank(s, base), default=None)
         budget, vision = planned[cell]
         row: dict[str, Any] = {"issue": cell.issue, "title": cell.title, "experiment": cell.experiment,
-                               "env": cell.env, "method": cell.method, "algo": cell.algo, "seed": cell.seed,
+                               "variant": cell.variant or "", "env": cell.env, "method": cell.method,
+                               "algo": cell.algo, "seed": cell.seed,
                                "state": "not started", "run_dir": "", "timesteps": 0, "budget": budget,
                                "evaluation": "—"}
         if state is not None:
@@ -207,7 +213,8 @@ def status_markdown(rows: Sequence[dict[str, Any]]) -> str:
     table = markdown_table(
         ["Issue", "Runs", "Method", "Algo", "Seed", "State", "Timesteps", "Budget", "Evaluation (success, mean final x)",
          "Training h left"],
-        [[str(r["issue"]), r["title"], r["method"], r["algo"], str(r["seed"]), r["state"], fmt_int(r["timesteps"]),
+        [[str(r["issue"]), r["title"] + (f" (`ablation={r['variant']}`)" if r["variant"] else ""), r["method"],
+          r["algo"], str(r["seed"]), r["state"], fmt_int(r["timesteps"]),
           fmt_int(r["budget"]), r["evaluation"],
           _hours(r)] for r in rows])
     totals = []
@@ -217,7 +224,7 @@ def status_markdown(rows: Sequence[dict[str, Any]]) -> str:
         totals.append(f"issue {issue}: {sum(r['state'] == 'evaluated' for r in mine)} of {len(mine)} evaluated, "
                       f"{sum(known):.1f} h of training left in the {len(known)} cells with a measured speed")
     note = ("One row per run the open issues ask for (`analysis/planned_runs.yaml`), matched to run directories by "
-            "experiment_name, env, method, algorithm and seed; a cell shows its furthest run. Timesteps: where a "
+            "experiment_name, env, method, algorithm and seed (and the ablation row where one is named); a cell shows its furthest run. Timesteps: where a "
             "resume starts (the newest checkpoint) or the trained steps. Training h left: the budget still to train "
             "at the mean steps/s (meta.json) of this env's runs with the same vision setting and algorithm, on this "
             "machine, one run per core (≈: no such run measured yet, the same algorithm on this env or elsewhere); evaluation (about 40 min for 50 trials of three policies on slope) not "
@@ -227,14 +234,15 @@ def status_markdown(rows: Sequence[dict[str, Any]]) -> str:
 
 def planned_setup(cell: Cell) -> tuple[int, bool]:
     """The budget and vision setting the cell's preset composes to (``conf/``, as the command would)."""
-    return _composed_setup(cell.experiment, cell.env, cell.method, cell.algo)
+    return _composed_setup(cell.experiment, cell.env, cell.method, cell.algo, cell.variant)
 
 
 @functools.lru_cache(maxsize=None)
-def _composed_setup(experiment: str, env: str, method: str, algo: str) -> tuple[int, bool]:
+def _composed_setup(experiment: str, env: str, method: str, algo: str, variant: Optional[str] = None) -> tuple[int, bool]:
     from gaitlab.config import load_config
 
-    cfg = load_config([f"experiment={experiment}", f"env={env}", f"method={method}", f"algo={algo}"])
+    overrides = [f"experiment={experiment}", f"env={env}", f"method={method}", f"algo={algo}"]
+    cfg = load_config(overrides + ([f"ablation={variant}"] if variant else []))
     return int(cfg.train.total_timesteps), bool(cfg.env.vision)
 
 

@@ -794,3 +794,25 @@ def test_gait_tables_say_which_evaluations_they_leave_out_for_want_of_a_trace(tm
     assert gaits.untraced_evaluations(groups) == ["table_4_7/slope-cpg_mod/seed=0 (deterministic)"]
     assert gaits.untraced_evaluations(groups, env="plain") == []
     assert gaits.untraced_note([]) == ""
+
+
+def test_run_status_matches_a_cell_that_names_an_ablation_row_to_that_row_only(slope_screen_runs, tmp_path):
+    from analysis import run_status
+
+    _screen_seed_1(slope_screen_runs)
+    plan = _plan(tmp_path / "plan.yaml", [
+        {"issue": 11, "title": "screen", "experiment": "ablation_slope_screen", "env": "slope", "method": "cpg_mod",
+         "variant": ["code_env_slope_minus_stand", "code_env_slope_minus_rates_world"], "seed": [0, 1]},
+        {"issue": 11, "title": "any row", "experiment": "ablation_slope_screen", "env": "slope", "method": "cpg_mod",
+         "seed": 1}])
+    markdown, rows = run_status.build_status([slope_screen_runs], plan)
+    by_cell = {(r["title"], r["variant"], r["seed"]): r for r in rows}
+    stand = by_cell[("screen", "code_env_slope_minus_stand", 0)]
+    assert (stand["state"], stand["run_dir"]) == (
+        "evaluated", "ablation_slope_screen/code_env_slope_minus_stand/slope-cpg_mod/seed=0")
+    rates = by_cell[("screen", "code_env_slope_minus_rates_world", 0)]
+    assert rates["state"] == "not started" and rates["budget"] == 1_500_000  # the screen preset with that row
+    assert by_cell[("screen", "code_env_slope_minus_stand", 1)]["run_dir"].startswith(
+        "ablation_slope_screen/code_env_slope_minus_stand/")
+    assert by_cell[("any row", "", 1)]["state"] == "evaluated"  # no variant named: either seed-1 row matches
+    assert "| 11 | screen (`ablation=code_env_slope_minus_rates_world`) | cpg_mod | ppo | 0 | not started |" in markdown
