@@ -421,10 +421,10 @@ def algorithm_curves(groups: Sequence[Group], path: Path) -> Path:
         steps_ax.set_xlabel("timesteps")
         steps_ax.xaxis.set_major_formatter(EngFormatter(sep=""))
         steps_ax.set_ylabel("mean training episode reward")
-        steps_ax.legend(loc="upper left", fontsize=8, title="line: mean over seeds, band: min-max", title_fontsize=8)
+        steps_ax.legend(loc="best", fontsize=8, title="line: mean over seeds, band: min-max", title_fontsize=8)
         clock_ax.set_xlabel("training wall-clock [h] (machine load differed between runs)")
         clock_ax.set_ylabel("mean reward, last 100 episodes")
-        clock_ax.legend(loc="upper left", fontsize=8, title="one line per seed", title_fontsize=8)
+        clock_ax.legend(loc="best", fontsize=8, title="one line per seed", title_fontsize=8)
     fig.suptitle("Training reward per algorithm (issue 14)", fontsize=12)
     return _save(fig, path)
 
