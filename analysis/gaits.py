@@ -13,6 +13,7 @@ how soon the failed trials end (median duration).
 from __future__ import annotations
 
 import math
+from collections import Counter
 from typing import Any, Callable, Optional, Sequence
 
 import numpy as np
@@ -69,10 +70,7 @@ def untraced_note(untraced: Sequence[str]) -> str:
     """The sentence a gait table adds when evaluations were left out for want of their trace."""
     if not untraced:
         return ""
-    per_directory: dict[str, int] = {}
-    for label in untraced:
-        top = label.split("/", 1)[0]
-        per_directory[top] = per_directory.get(top, 0) + 1
+    per_directory = Counter(label.split("/", 1)[0] for label in untraced)
     counts = ", ".join(f"{top} {n}" for top, n in sorted(per_directory.items()))
     return (f" Left out for want of their recorded trial (trace.csv, kept local by .gitignore on the machine that "
             f"evaluated them; re-evaluating a run writes it again): {len(untraced)} evaluation(s), {counts}.")
