@@ -80,7 +80,12 @@ def algorithm_row(group: Group, evaluation: dict[str, Any], reward: float, thres
     return {
         "table": group.table,
         "env": spec.env,
+        "config": group.tag or group.split,
         **{key: evaluation[key] for key in EVALUATION_FIELDS},
+        "train_timesteps": collect.finite_mean([float(run.timesteps) for run in group.runs
+                                                if run.timesteps is not None]),
+        "train_seconds": collect.finite_mean([float(run.meta["train_seconds"]) for run in group.runs
+                                              if run.meta.get("train_seconds")]),
         "reward_threshold": reward,
         **_crossing_fields("reward", [first_reward(run, reward) for run in group.runs]),
         "success_threshold": threshold,
@@ -141,4 +146,93 @@ def algorithms_markdown(rows: Sequence[dict[str, Any]]) -> str:
     return "\n\n".join(["### Algorithms: PPO, SAC and TD3 compared", markdown_table(headers, body), note])
 
 
-__all__ = ["algorithm_rows", "algorithms_markdown"]
+# ------------------------------------------------------------------------------------------
+# The issue's question: which algorithm reaches PPO's success rate in the fewest steps and seconds
+
+
+def _best(rows: Sequence[dict[str, Any]]) -> dict[str, Any]:
+    """The row with the highest success rate (ties: the farther mean final pose)."""
+    return max(rows, key=lambda r: (r["success_rate"], r["mean_final_x_m"]))
+
+
+def ppo_reference(rows: Sequence[dict[str, Any]], table: str) -> Optional[dict[str, Any]]:
+    """PPO's best row for one table and method: among the runs of the thesis table's own experiment
+    (config ``table``) when there are any, else among all PPO rows; None without PPO rows."""
+    ppo = [r for r in rows if r["algo"] == "ppo"]
+    own = [r for r in ppo if r["config"] in ("", table)]
+    return _best(own or ppo) if ppo else None
+
+
+def verdict_rows(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Per table and method: PPO's best row, and per other algorithm its best row and whether it
+    reaches PPO's success rate. Each run is evaluated once, after training, so "steps" and
+    "seconds" to reach a rate are at most the evaluated run's training budget and wall-clock."""
+    out = []
+    for table, method in dict.fromkeys((r["table"], r["method"]) for r in rows):
+        members = [r for r in rows if (r["table"], r["method"]) == (table, method)]
+        reference = ppo_reference(members, table)
+        if reference is None:
+            continue
+        for algo in dict.fromkeys(r["algo"] for r in members if r["algo"] != "ppo"):
+            best = _best([r for r in members if r["algo"] == algo])
+            out.append({
+                "table": table, "env": best["env"], "method": method, "algo": algo,
+                "ppo_label": reference["label"], "ppo_policy": reference["policy"],
+                "ppo_success_rate": reference["success_rate"], "ppo_trials": reference["trials"],
+                "ppo_mean_final_x_m": reference["mean_final_x_m"],
+                "ppo_train_timesteps": reference["train_timesteps"], "ppo_train_seconds": reference["train_seconds"],
+                "policy": best["policy"], "seeds": best["seeds"], "success_rate": best["success_rate"],
+                "successes": best["successes"], "trials": best["trials"], "mean_final_x_m": best["mean_final_x_m"],
+                "train_timesteps": best["train_timesteps"], "train_seconds": best["train_seconds"],
+                "reaches_ppo_rate": bool(best["success_rate"] >= reference["success_rate"]),
+            })
+    return out
+
+
+def _pct(rate: float) -> str:
+    return f"{100 * rate:.0f} %"
+
+
+def verdict_sentence(table: str, method: str, verdicts: Sequence[dict[str, Any]]) -> str:
+    """The answer for one table and method, stated with the numbers."""
+    first = verdicts[0]
+    ppo = (f"{first['ppo_label']}, {first['ppo_policy']}: {_pct(first['ppo_success_rate'])} of "
+           f"{first['ppo_trials']} trials, {fmt(first['ppo_mean_final_x_m'])} m, after {fmt_int(first['ppo_train_timesteps'])} "
+           f"steps / {fmt_int(first['ppo_train_seconds'])} s")
+    others = "; ".join(
+        f"{collect.ALGO_LABELS.get(v['algo'], v['algo'])} {_pct(v['success_rate'])} of {v['trials']} ({v['policy']}), "
+        f"{fmt(v['mean_final_x_m'])} m, after {fmt_int(v['train_timesteps'])} steps / {fmt_int(v['train_seconds'])} s"
+        for v in verdicts)
+    head = f"**{table}, {method}** ({first['env']}): {ppo}; {others}."
+    if first["ppo_success_rate"] == 0:
+        far = max(verdicts, key=lambda v: v["mean_final_x_m"])
+        lead = "farther than" if far["mean_final_x_m"] > first["ppo_mean_final_x_m"] else "short of"
+        return (f"{head} PPO's success rate is 0 %, which every algorithm matches before training, so none is "
+                f"faster to it. By mean final pose the farthest other algorithm, "
+                f"{collect.ALGO_LABELS.get(far['algo'], far['algo'])}, ends {lead} PPO with "
+                f"{fmt(far['train_timesteps'] / first['ppo_train_timesteps'])}x its steps and "
+                f"{fmt(far['train_seconds'] / first['ppo_train_seconds'])}x its wall-clock.")
+    reached = [v for v in verdicts if v["reaches_ppo_rate"]]
+    if not reached:
+        return f"{head} No other algorithm reaches PPO's success rate within its budget."
+    steps = min(reached, key=lambda v: v["train_timesteps"])
+    clock = min(reached, key=lambda v: v["train_seconds"])
+    name = collect.ALGO_LABELS.get
+    return (f"{head} Reaching PPO's rate in the fewest steps: {name(steps['algo'], steps['algo'])} "
+            f"(at most {fmt_int(steps['train_timesteps'])}); in the least wall-clock: "
+            f"{name(clock['algo'], clock['algo'])} (at most {fmt_int(clock['train_seconds'])} s).")
+
+
+def verdicts_markdown(verdicts: Sequence[dict[str, Any]]) -> str:
+    """One sentence per table and method."""
+    keys = dict.fromkeys((v["table"], v["method"]) for v in verdicts)
+    lines = [f"- {verdict_sentence(table, method, [v for v in verdicts if (v['table'], v['method']) == (table, method)])}"
+             for table, method in keys]
+    note = ("Each algorithm's best row above (highest success rate, then farthest mean final pose) against PPO's best "
+            "row of the thesis table's own experiment. Runs are evaluated once, after training, so the steps and "
+            "seconds given are the evaluated runs' training budget and wall-clock (mean over seeds): an upper bound "
+            "on the cost of reaching the rate.")
+    return "\n\n".join(["### Which algorithm reaches PPO's success rate first", "\n".join(lines), note])
+
+
+__all__ = ["algorithm_rows", "algorithms_markdown", "verdict_rows", "verdicts_markdown"]

@@ -461,7 +461,10 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
 
     rows = algorithms.algorithm_rows(evaluated, reward, success, window)
     if rows:
+        verdicts = algorithms.verdict_rows(rows)
         markdown = algorithms.algorithms_markdown(rows)
+        if verdicts:
+            markdown += "\n\n" + algorithms.verdicts_markdown(verdicts)
         write(out, "algorithms", markdown, rows)
         sections.append(markdown)
 

@@ -19,8 +19,8 @@ import pandas as pd
 import pytest
 import yaml
 
-from analysis import (ablation, collect, falls, gaits, make_figures, make_tables, pairs, robustness, slope_screen,
-                      training_episodes)
+from analysis import (ablation, algorithms, collect, falls, gaits, make_figures, make_tables, pairs, robustness,
+                      slope_screen, training_episodes)
 
 REPO = Path(__file__).resolve().parents[2]
 FIXTURE = REPO / "tests" / "fixtures" / "analysis"
@@ -422,6 +422,43 @@ def test_algorithm_comparison_adds_training_cost_to_the_evaluation_numbers(ppo_a
     assert "| table_4_3 | plain | SAC+CPG+mod | SAC | deterministic, best model | 0, 1 | 5 | 60% (3/5)" in markdown
     assert "| ep_rew_mean >= -140: seeds | timesteps | wall-clock [s] | First training success: seeds |" in markdown
     assert "| 1/2 | 2,500 | 30 | 2/2 | 2,500 | 32 | 150 |" in markdown  # 32.5 s rounds half to even
+
+
+def _verdict_input(algo: str, config: str, policy: str, success: float, final_x: float, steps: float,
+                   seconds: float) -> dict:
+    """One algorithms.csv row with only what the verdict reads."""
+    return {"table": "table_4_3", "env": "plain", "method": "cpg_mod", "algo": algo, "config": config,
+            "label": f"{algo.upper()}+CPG+mod ({config})", "policy": policy, "seeds": "0, 1", "trials": 100,
+            "successes": round(100 * success), "success_rate": success, "mean_final_x_m": final_x,
+            "train_timesteps": steps, "train_seconds": seconds}
+
+
+def test_the_verdict_names_the_algorithm_reaching_ppos_rate_in_the_fewest_steps_and_seconds():
+    rows = [_verdict_input("ppo", "energy_plain", "stochastic", 0.97, 9.9, 3e6, 4000.0),  # not the table's own run
+            _verdict_input("ppo", "table_4_3", "deterministic", 0.29, 3.6, 3e6, 4215.0),
+            _verdict_input("ppo", "table_4_3", "stochastic", 0.40, 4.7, 3e6, 4215.0),
+            _verdict_input("sac", "offpolicy", "deterministic", 0.45, 5.0, 1e6, 5586.0),
+            _verdict_input("sac", "offpolicy", "stochastic", 0.10, 2.0, 1e6, 5586.0),
+            _verdict_input("td3", "offpolicy", "deterministic", 0.40, 4.0, 2e6, 2964.0)]
+    verdicts = algorithms.verdict_rows(rows)
+    assert [(v["algo"], v["policy"], v["reaches_ppo_rate"]) for v in verdicts] == [
+        ("sac", "deterministic", True), ("td3", "deterministic", True)]  # 40 % reaches 40 %
+    assert {v["ppo_success_rate"] for v in verdicts} == {0.40}  # table_4_3's best, not energy_plain's 97 %
+    text = algorithms.verdicts_markdown(verdicts)
+    assert "PPO+CPG+mod (table_4_3), stochastic: 40 % of 100 trials, 4.70 m, after 3,000,000 steps / 4,215 s" in text
+    assert "fewest steps: SAC (at most 1,000,000); in the least wall-clock: TD3 (at most 2,964 s)." in text
+    rows[3]["success_rate"] = rows[5]["success_rate"] = 0.39
+    assert "No other algorithm reaches PPO's success rate" in algorithms.verdicts_markdown(algorithms.verdict_rows(rows))
+    assert algorithms.verdict_rows([r for r in rows if r["algo"] != "ppo"]) == []  # nothing to compare against
+
+
+def test_a_zero_ppo_rate_is_compared_by_final_pose(ppo_and_sac):
+    out = ppo_and_sac / "out"
+    make_tables.main([str(ppo_and_sac), "--out", str(out), "--success-threshold", "0.5", "--success-window", "2"])
+    text = (out / "algorithms.md").read_text()
+    # fixture PPO: 0/6, mean pose 0.00 m, 1,024 steps in 5.6 s (meta.json); SAC: 3/5, 7.50 m, 5,000 steps, 35 s
+    assert "SAC 60 % of 5 (deterministic), 7.50 m, after 5,000 steps / 35 s" in text
+    assert "the farthest other algorithm, SAC, ends farther than PPO with 4.88x its steps and 6.25x its wall-clock" in text
 
 
 def test_algorithm_figure_draws_each_algorithm_of_a_table_and_method(ppo_and_sac, tmp_path, capsys):
