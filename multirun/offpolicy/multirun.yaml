@@ -116,7 +116,7 @@ hydra:
     task:
     - experiment=offpolicy
     - algo=sac
-    - seed=0
+    - seed=1
     - train.n_workers=1
     - train.update_threads=1
     - train.progress_bar=false
@@ -124,7 +124,7 @@ hydra:
   job:
     name: gaitlab
     chdir: false
-    override_dirname: algo=sac,eval.n_workers=1,experiment=offpolicy,seed=0,train.n_workers=1,train.progress_bar=false,train.update_threads=1
+    override_dirname: algo=sac,eval.n_workers=1,experiment=offpolicy,seed=1,train.n_workers=1,train.progress_bar=false,train.update_threads=1
     id: ???
     num: ???
     config_name: config
@@ -171,7 +171,7 @@ hydra:
       hydra/output: default
   verbose: false
 task: train
-seed: 0
+seed: 1
 env:
   name: plain
   goal_m: 10.0
@@ -401,6 +401,7 @@ eval:
   inherit_perturbations: true
   tag: null
   out_dir: null
+  latent: live
 rollout:
   time_limit_s: null
 bench:
@@ -417,6 +418,10 @@ bench:
   - ppo
   - sac
   - td3
+fork:
+  source: null
+  why: ''
+  adopt: false
 video:
   trial: 0
   format: mp4

@@ -422,6 +422,10 @@ def test_algorithm_comparison_adds_training_cost_to_the_evaluation_numbers(ppo_a
     assert "| table_4_3 | plain | SAC+CPG+mod | SAC | deterministic, best model | 0, 1 | 5 | 60% (3/5)" in markdown
     assert "| ep_rew_mean >= -140: seeds | timesteps | wall-clock [s] | First training success: seeds |" in markdown
     assert "| 1/2 | 2,500 | 30 | 2/2 | 2,500 | 32 | 150 |" in markdown  # 32.5 s rounds half to even
+    # the verdict: fixture PPO 0/6 at 0.00 m after 1,024 steps in 5.6 s (meta.json), so it compares final poses
+    assert "SAC 60 % of 5 (deterministic), 7.50 m, after 5,000 steps / 35 s" in markdown
+    assert "the farthest other algorithm, SAC, ends farther than PPO with 4.88x its steps and 6.25x its wall-clock" \
+        in markdown
 
 
 def _verdict_input(algo: str, config: str, policy: str, success: float, final_x: float, steps: float,
@@ -450,15 +454,6 @@ def test_the_verdict_names_the_algorithm_reaching_ppos_rate_in_the_fewest_steps_
     rows[3]["success_rate"] = rows[5]["success_rate"] = 0.39
     assert "No other algorithm reaches PPO's success rate" in algorithms.verdicts_markdown(algorithms.verdict_rows(rows))
     assert algorithms.verdict_rows([r for r in rows if r["algo"] != "ppo"]) == []  # nothing to compare against
-
-
-def test_a_zero_ppo_rate_is_compared_by_final_pose(ppo_and_sac):
-    out = ppo_and_sac / "out"
-    make_tables.main([str(ppo_and_sac), "--out", str(out), "--success-threshold", "0.5", "--success-window", "2"])
-    text = (out / "algorithms.md").read_text()
-    # fixture PPO: 0/6, mean pose 0.00 m, 1,024 steps in 5.6 s (meta.json); SAC: 3/5, 7.50 m, 5,000 steps, 35 s
-    assert "SAC 60 % of 5 (deterministic), 7.50 m, after 5,000 steps / 35 s" in text
-    assert "the farthest other algorithm, SAC, ends farther than PPO with 4.88x its steps and 6.25x its wall-clock" in text
 
 
 def test_algorithm_figure_draws_each_algorithm_of_a_table_and_method(ppo_and_sac, tmp_path, capsys):
