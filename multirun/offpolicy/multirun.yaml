@@ -116,7 +116,8 @@ hydra:
     task:
     - experiment=offpolicy
     - algo=sac
-    - seed=1
+    - method=direct
+    - seed=0
     - train.n_workers=1
     - train.update_threads=1
     - train.progress_bar=false
@@ -124,7 +125,7 @@ hydra:
   job:
     name: gaitlab
     chdir: false
-    override_dirname: algo=sac,eval.n_workers=1,experiment=offpolicy,seed=1,train.n_workers=1,train.progress_bar=false,train.update_threads=1
+    override_dirname: algo=sac,eval.n_workers=1,experiment=offpolicy,method=direct,seed=0,train.n_workers=1,train.progress_bar=false,train.update_threads=1
     id: ???
     num: ???
     config_name: config
@@ -157,7 +158,7 @@ hydra:
       collect: default
       vae: default
       algo: sac
-      method: cpg_mod
+      method: direct
       env: plain
       ppo: plain
       hydra/env: default
@@ -171,7 +172,7 @@ hydra:
       hydra/output: default
   verbose: false
 task: train
-seed: 1
+seed: 0
 env:
   name: plain
   goal_m: 10.0
@@ -245,9 +246,9 @@ env:
     - 6.0
     direction_deg: 90.0
 method:
-  name: cpg_mod
+  name: direct
   residual_rad: 0.1
-  action_mapping: clip
+  action_mapping: affine
   residual_mapping: code
   hip_range_rad:
   - -1.0
