@@ -1,0 +1,7 @@
+- algo=sac
+- seed=1
+- experiment=offpolicy
+- train.n_workers=1
+- train.update_threads=1
+- train.progress_bar=False
+- eval.n_workers=1
