@@ -23,6 +23,8 @@ import pandas as pd
 import torch
 from omegaconf import OmegaConf
 from scipy.special import ndtr
+from stable_baselines3.common.on_policy_algorithm import OnPolicyAlgorithm
+from stable_baselines3.common.type_aliases import TrainFrequencyUnit
 from stable_baselines3.common.vec_env import VecNormalize
 from tqdm import tqdm
 
@@ -112,9 +114,53 @@ def action_fn(model: Model, policy: str) -> ActionFn:
     return expected
 
 
-def run_trial(env: LocomotionEnv, act: ActionFn, normalizer: VecNormalize, seed: int):
-    """One evaluation episode; returns (trial row, trace as (numeric array, terrain list))."""
+class GsdeResampler:
+    """Draws a policy's gSDE exploration matrix afresh every ``every_steps`` steps of a trial,
+    the first at its first step. With gSDE (SAC's preset) the sampled action is a deterministic
+    function of the state between two draws, and ``predict`` never draws one: without this every
+    stochastic trial would roll out one frozen noise, not the noise training explored with."""
+
+    def __init__(self, policy: Any, every_steps: int) -> None:
+        if every_steps < 1:
+            raise ValueError(f"every_steps must be >= 1, got {every_steps}")
+        self.policy, self.every_steps, self.steps = policy, every_steps, 0
+
+    def new_trial(self) -> None:
+        self.steps = 0
+
+    def before_step(self) -> None:
+        if self.steps % self.every_steps == 0:
+            self.policy.reset_noise()  # torch's RNG, seeded per trial by run_trial
+        self.steps += 1
+
+
+def gsde_resample_steps(model: Model) -> int:
+    """Env steps between two draws of the gSDE exploration matrix in training: stable-baselines3
+    draws one at the start of every rollout (PPO: ``n_steps`` per env; SAC/TD3: ``train_freq``
+    steps) and every ``sde_sample_freq`` steps within it when that is positive. Rollouts counted
+    in episodes draw once per trial (``NEVER``)."""
+    if isinstance(model, OnPolicyAlgorithm):
+        rollout = model.n_steps
+    else:
+        frequency = model.train_freq
+        rollout = frequency.frequency if frequency.unit == TrainFrequencyUnit.STEP else NEVER
+    return min(rollout, model.sde_sample_freq) if model.sde_sample_freq > 0 else rollout
+
+
+def gsde_resampler(model: Model, policy: str) -> Optional[GsdeResampler]:
+    """The resampler a ``stochastic`` evaluation of a gSDE policy needs, else None."""
+    if policy != "stochastic" or not getattr(model, "use_sde", False):
+        return None
+    return GsdeResampler(model.policy, gsde_resample_steps(model))
+
+
+def run_trial(env: LocomotionEnv, act: ActionFn, normalizer: VecNormalize, seed: int,
+              noise: Optional[GsdeResampler] = None):
+    """One evaluation episode; returns (trial row, trace as (numeric array, terrain list)).
+    ``noise`` redraws a gSDE policy's exploration noise as training did."""
     torch.manual_seed(seed)
+    if noise is not None:
+        noise.new_trial()
     obs, info = env.reset(seed=seed)
     mass_kg = env.robot.total_mass_kg  # after reset: includes a randomised payload
     physics = dict(info.get("episode_physics") or {})
@@ -125,6 +171,8 @@ def run_trial(env: LocomotionEnv, act: ActionFn, normalizer: VecNormalize, seed:
     terminated = truncated = False
     goal_time = math.nan
     while not (terminated or truncated):
+        if noise is not None:
+            noise.before_step()
         action = act(normalizer.normalize_obs(obs))
         obs, reward, terminated, truncated, info = env.step(action)
         total_reward += reward
@@ -193,12 +241,13 @@ class TrialRunner:
                 f"the env gives {self.env.observation_space.shape}; evaluate with the run's own config"
             )
         self.act = action_fn(model, policy)
+        self.noise = gsde_resampler(model, policy)
         if cfg.eval.latent == "mean":
             self.act = without_latent(self.act, cfg.env.latent_dim)
         self.seed_base = cfg.eval.seed_base
 
     def __call__(self, trial: int):
-        row, trace = run_trial(self.env, self.act, self.normalizer, self.seed_base + trial)
+        row, trace = run_trial(self.env, self.act, self.normalizer, self.seed_base + trial, self.noise)
         row["trial"] = trial
         return row, trace
 

@@ -113,3 +113,63 @@ def test_latent_ablation_of_a_blind_run_or_an_unknown_mode_is_a_config_error():
         evaluation_env(load_config(["env=plain", "eval.latent=mean"]))
     with pytest.raises(ConfigError, match="eval.latent"):
         load_config(["eval.latent=shuffled"])
+
+
+# ------------------------------------------------------------------------------------------
+# gSDE (SAC's preset): stochastic trials redraw the exploration noise as training did
+
+
+class _Unnormalized:
+    @staticmethod
+    def normalize_obs(obs):
+        return obs
+
+
+def _sac(env, **kwargs):
+    from stable_baselines3 import SAC
+
+    return SAC("MlpPolicy", env, use_sde=True, buffer_size=100, learning_starts=0,
+               policy_kwargs={"net_arch": [8, 8]}, seed=0, device="cpu", **kwargs)
+
+
+def test_gsde_noise_is_redrawn_at_trainings_rollout_period():
+    from stable_baselines3 import PPO, TD3
+
+    from gaitlab.learn.evaluate import gsde_resample_steps, gsde_resampler
+
+    sac = _sac("Pendulum-v1", train_freq=8)
+    assert gsde_resample_steps(sac) == 8  # one draw per collect_rollouts call of train_freq steps
+    assert gsde_resample_steps(_sac("Pendulum-v1", train_freq=8, sde_sample_freq=3)) == 3
+    assert gsde_resample_steps(PPO("MlpPolicy", "Pendulum-v1", n_steps=64, batch_size=64, use_sde=True)) == 64
+    assert gsde_resampler(sac, "deterministic") is None
+    assert gsde_resampler(TD3("MlpPolicy", "Pendulum-v1", buffer_size=100), "stochastic") is None
+
+    obs = np.array([1.0, 0.0, 0.5], dtype=np.float32)
+    first = sac.predict(obs, deterministic=False)[0]
+    assert np.array_equal(first, sac.predict(obs, deterministic=False)[0])  # predict alone never redraws
+    noise = gsde_resampler(sac, "stochastic")
+    draws = []
+    for _ in range(17):
+        noise.before_step()
+        draws.append(sac.predict(obs, deterministic=False)[0])
+    changed = [i for i in range(1, 17) if not np.array_equal(draws[i], draws[i - 1])]
+    assert changed == [8, 16]  # redrawn at steps 0, 8 and 16 only
+    assert not np.array_equal(draws[0], first)
+
+
+def test_stochastic_sac_trials_differ_by_seed_and_repeat_with_it():
+    # direct control on plain resets the same way for every seed, so before the redraw all 50
+    # stochastic trials of a SAC run were one trial (multirun/offpolicy/plain-direct-sac/seed=0)
+    from gaitlab.envs.locomotion import LocomotionEnv
+    from gaitlab.learn.evaluate import action_fn, gsde_resampler, run_trial
+
+    env = LocomotionEnv(load_config(["method=direct", "env.eval_time_limit_s=0.2"]), evaluation=True)
+    try:
+        model = _sac(env, train_freq=8)
+        act, noise = action_fn(model, "stochastic"), gsde_resampler(model, "stochastic")
+        final = [run_trial(env, act, _Unnormalized(), seed, noise)[0]["final_x_m"] for seed in (1, 2, 1)]
+        frozen = [run_trial(env, act, _Unnormalized(), seed)[0]["final_x_m"] for seed in (1, 2)]
+    finally:
+        env.close()
+    assert final[0] == final[2] and final[0] != final[1]
+    assert frozen[0] == frozen[1]
