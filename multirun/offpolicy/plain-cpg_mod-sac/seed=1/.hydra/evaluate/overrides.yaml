@@ -1,0 +1,3 @@
+- task=evaluate
+- run_dir='multirun/offpolicy/plain-cpg_mod-sac/seed=1'
+- eval.n_workers=1

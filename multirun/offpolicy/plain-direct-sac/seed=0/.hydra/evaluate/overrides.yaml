@@ -1,0 +1,3 @@
+- task=evaluate
+- run_dir='multirun/offpolicy/plain-direct-sac/seed=0'
+- eval.n_workers=1
