@@ -45,3 +45,13 @@ def test_off_policy_learner_resumes_with_its_replay_buffer_and_evaluates(tmp_pat
     assert (root / "config.yaml").read_text().count(f"name: {algo}") == 1
     progress = pd.read_csv(root / "train" / "progress.csv")
     assert progress["time/total_timesteps"].is_monotonic_increasing
+    if algo == "sac":  # a video of a sampled trial redraws SAC's gSDE noise as its evaluation did
+        trial = pd.read_csv(root / "eval_stochastic" / "trials.csv").iloc[1]
+        video = subprocess.run([sys.executable, "-m", "gaitlab", "task=video", f"run_dir={root}", "video.policy=stochastic",
+                                "video.trial=1", "video.format=gif", "video.fps=10", "video.width_px=64",
+                                "video.height_px=64", "video.max_seconds=0.5", "video.progress_bar=false",
+                                "eval.time_limit_s=0.5", f"video.out={tmp_path / 'sac.gif'}"],
+                               capture_output=True, text=True, timeout=600)
+        assert video.returncode == 0, video.stderr
+        replayed = json.loads(video.stdout.strip().splitlines()[-1])
+        assert replayed["final_x_m"] == pytest.approx(trial["final_x_m"], abs=1e-3)
