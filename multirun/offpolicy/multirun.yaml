@@ -116,7 +116,6 @@ hydra:
     task:
     - experiment=offpolicy
     - algo=sac
-    - method=direct
     - seed=0
     - train.n_workers=1
     - train.update_threads=1
@@ -125,7 +124,7 @@ hydra:
   job:
     name: gaitlab
     chdir: false
-    override_dirname: algo=sac,eval.n_workers=1,experiment=offpolicy,method=direct,seed=0,train.n_workers=1,train.progress_bar=false,train.update_threads=1
+    override_dirname: algo=sac,eval.n_workers=1,experiment=offpolicy,seed=0,train.n_workers=1,train.progress_bar=false,train.update_threads=1
     id: ???
     num: ???
     config_name: config
@@ -158,7 +157,7 @@ hydra:
       collect: default
       vae: default
       algo: sac
-      method: direct
+      method: cpg_mod
       env: plain
       ppo: plain
       hydra/env: default
@@ -246,9 +245,9 @@ env:
     - 6.0
     direction_deg: 90.0
 method:
-  name: direct
+  name: cpg_mod
   residual_rad: 0.1
-  action_mapping: affine
+  action_mapping: clip
   residual_mapping: code
   hip_range_rad:
   - -1.0
@@ -402,7 +401,6 @@ eval:
   inherit_perturbations: true
   tag: null
   out_dir: null
-  latent: live
 rollout:
   time_limit_s: null
 bench:
@@ -419,10 +417,6 @@ bench:
   - ppo
   - sac
   - td3
-fork:
-  source: null
-  why: ''
-  adopt: false
 video:
   trial: 0
   format: mp4
