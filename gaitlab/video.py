@@ -13,19 +13,18 @@ import dataclasses
 import math
 from collections import deque
 from pathlib import Path
-from typing import Any, Callable, Optional
+from typing import Any, Callable
 
 import numpy as np
 import pybullet as p
-import torch
 from PIL import Image, ImageDraw
 from stable_baselines3.common.vec_env import VecNormalize
 from tqdm import tqdm
 
 from gaitlab.config import Config, ConfigError
 from gaitlab.envs.locomotion import LocomotionEnv
-from gaitlab.learn.evaluate import (ActionFn, GsdeResampler, action_fn, evaluation_env, gsde_resampler, load_policy,
-                                    load_run_config, resolve_model_choice)
+from gaitlab.learn.evaluate import (ActionFn, action_fn, evaluation_env, load_policy, load_run_config,
+                                    resolve_model_choice, start_trial)
 from gaitlab.runs import RunPaths
 
 MACRO_BLOCK_PX = 2  # frames stay at the requested size (even sizes suit yuv420p)
@@ -100,16 +99,13 @@ def open_writer(path: Path, cfg: Any):
 
 
 def render_rollout(env: LocomotionEnv, act: ActionFn, normalizer: VecNormalize, seed: int, camera: Any, title: str,
-                   emit: Callable[[np.ndarray], None],
-                   noise: Optional[GsdeResampler] = None) -> tuple[int, dict[str, Any]]:
+                   emit: Callable[[np.ndarray], None]) -> tuple[int, dict[str, Any]]:
     """Play one episode of ``env`` from ``reset(seed=seed)`` under ``act`` and hand ``emit`` a chase-camera
     frame every 1/``camera.fps`` s of simulated time (with the overlay if ``camera.overlay``), the first at
-    t = 0 and the last when the episode ends; returns (frames emitted, the last step's info). ``noise``
-    redraws a gSDE policy's exploration noise as :func:`gaitlab.learn.evaluate.run_trial` does."""
+    t = 0 and the last when the episode ends; returns (frames emitted, the last step's info). The trial
+    starts as :func:`gaitlab.learn.evaluate.run_trial`'s does, so a sampled policy draws the same noise."""
     frames, frame_dt = 0, 1.0 / camera.fps
-    torch.manual_seed(seed)  # as evaluate.run_trial: the stochastic policy draws the same noise
-    if noise is not None:
-        noise.new_trial()
+    start_trial(act, seed)
     obs, info = env.reset(seed=seed)
     history: deque[tuple[float, float]] = deque()
     terminated = truncated = False
@@ -132,14 +128,11 @@ def render_rollout(env: LocomotionEnv, act: ActionFn, normalizer: VecNormalize, 
             next_frame_s += frame_dt
         if terminated or truncated:
             return frames, info
-        if noise is not None:
-            noise.before_step()
         obs, _, terminated, truncated, info = env.step(act(normalizer.normalize_obs(obs)))
 
 
 def write_rollout(path: Path, env: LocomotionEnv, act: ActionFn, normalizer: VecNormalize, seed: int, camera: Any,
-                  title: str, on_frame: Callable[[], Any] = lambda: None,
-                  noise: Optional[GsdeResampler] = None) -> tuple[int, dict[str, Any]]:
+                  title: str, on_frame: Callable[[], Any] = lambda: None) -> tuple[int, dict[str, Any]]:
     """:func:`render_rollout` into the MP4 or GIF ``path`` (``camera.format``, ``camera.fps``), calling
     ``on_frame`` after each frame; returns (frames written, the last step's info)."""
     writer = open_writer(path, camera)
@@ -149,7 +142,7 @@ def write_rollout(path: Path, env: LocomotionEnv, act: ActionFn, normalizer: Vec
         on_frame()
 
     try:
-        return render_rollout(env, act, normalizer, seed, camera, title, emit, noise)
+        return render_rollout(env, act, normalizer, seed, camera, title, emit)
     finally:
         writer.close()
 
@@ -194,8 +187,7 @@ def record(cfg: Config, root: Path) -> dict[str, Any]:
     progress = tqdm(total=int(round(limit * cfg.video.fps)) + 1, desc="rendering", unit="frame",
                     disable=not cfg.video.progress_bar)
     try:
-        frames, info = write_rollout(path, env, act, normalizer, seed, cfg.video, title, on_frame=progress.update,
-                                     noise=gsde_resampler(model, cfg.video.policy))
+        frames, info = write_rollout(path, env, act, normalizer, seed, cfg.video, title, on_frame=progress.update)
     finally:
         progress.close()
         env.close()

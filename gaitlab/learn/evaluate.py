@@ -98,7 +98,11 @@ def expected_clipped(mean: np.ndarray, std: np.ndarray, low: np.ndarray, high: n
 
 
 def action_fn(model: Model, policy: str) -> ActionFn:
-    """Normalised observation -> action under ``policy`` (deterministic | stochastic | expected)."""
+    """Normalised observation -> action under ``policy`` (deterministic | stochastic | expected).
+    A stochastic gSDE policy comes back as a :class:`GsdeSampledPolicy`; start each trial with
+    :func:`start_trial`."""
+    if policy == "stochastic" and getattr(model, "use_sde", False):
+        return GsdeSampledPolicy(model, gsde_resample_steps(model))
     if policy in ("deterministic", "stochastic"):
         deterministic = policy == "deterministic"
         return lambda obs: model.predict(obs, deterministic=deterministic)[0]
@@ -114,24 +118,25 @@ def action_fn(model: Model, policy: str) -> ActionFn:
     return expected
 
 
-class GsdeResampler:
-    """Draws a policy's gSDE exploration matrix afresh every ``every_steps`` steps of a trial,
-    the first at its first step. With gSDE (SAC's preset) the sampled action is a deterministic
-    function of the state between two draws, and ``predict`` never draws one: without this every
-    stochastic trial would roll out one frozen noise, not the noise training explored with."""
+class GsdeSampledPolicy:
+    """Sampled actions of a gSDE policy (SAC's preset), its exploration matrix drawn afresh every
+    ``every_steps`` steps of a trial, the first at its first step. Between two draws the sampled
+    action is a deterministic function of the state, and ``predict`` never draws one: without
+    the redraw every stochastic trial would roll out one frozen noise, not training's."""
 
-    def __init__(self, policy: Any, every_steps: int) -> None:
+    def __init__(self, model: Model, every_steps: int) -> None:
         if every_steps < 1:
             raise ValueError(f"every_steps must be >= 1, got {every_steps}")
-        self.policy, self.every_steps, self.steps = policy, every_steps, 0
+        self.model, self.every_steps, self.steps = model, every_steps, 0
 
-    def new_trial(self) -> None:
+    def start_trial(self) -> None:
         self.steps = 0
 
-    def before_step(self) -> None:
+    def __call__(self, obs: np.ndarray) -> np.ndarray:
         if self.steps % self.every_steps == 0:
-            self.policy.reset_noise()  # torch's RNG, seeded per trial by run_trial
+            self.model.policy.reset_noise()  # torch's RNG, seeded per trial by start_trial
         self.steps += 1
+        return self.model.predict(obs, deterministic=False)[0]
 
 
 def gsde_resample_steps(model: Model) -> int:
@@ -147,20 +152,23 @@ def gsde_resample_steps(model: Model) -> int:
     return min(rollout, model.sde_sample_freq) if model.sde_sample_freq > 0 else rollout
 
 
-def gsde_resampler(model: Model, policy: str) -> Optional[GsdeResampler]:
-    """The resampler a ``stochastic`` evaluation of a gSDE policy needs, else None."""
-    if policy != "stochastic" or not getattr(model, "use_sde", False):
-        return None
-    return GsdeResampler(model.policy, gsde_resample_steps(model))
-
-
-def run_trial(env: LocomotionEnv, act: ActionFn, normalizer: VecNormalize, seed: int,
-              noise: Optional[GsdeResampler] = None):
-    """One evaluation episode; returns (trial row, trace as (numeric array, terrain list)).
-    ``noise`` redraws a gSDE policy's exploration noise as training did."""
+def start_trial(act: ActionFn, seed: int) -> None:
+    """Make the trial of ``seed`` repeatable: seed torch's RNG (a sampled policy's noise) and
+    restart ``act``'s noise schedule if it keeps one."""
     torch.manual_seed(seed)
-    if noise is not None:
-        noise.new_trial()
+    restart_schedule(act)
+
+
+def restart_schedule(act: ActionFn) -> None:
+    """Call ``act.start_trial()`` when ``act`` keeps a per-trial noise schedule."""
+    restart = getattr(act, "start_trial", None)
+    if restart is not None:
+        restart()
+
+
+def run_trial(env: LocomotionEnv, act: ActionFn, normalizer: VecNormalize, seed: int):
+    """One evaluation episode; returns (trial row, trace as (numeric array, terrain list))."""
+    start_trial(act, seed)
     obs, info = env.reset(seed=seed)
     mass_kg = env.robot.total_mass_kg  # after reset: includes a randomised payload
     physics = dict(info.get("episode_physics") or {})
@@ -171,8 +179,6 @@ def run_trial(env: LocomotionEnv, act: ActionFn, normalizer: VecNormalize, seed:
     terminated = truncated = False
     goal_time = math.nan
     while not (terminated or truncated):
-        if noise is not None:
-            noise.before_step()
         action = act(normalizer.normalize_obs(obs))
         obs, reward, terminated, truncated, info = env.step(action)
         total_reward += reward
@@ -214,15 +220,20 @@ def _trace_frame(trace: tuple[np.ndarray, list[str]]) -> pd.DataFrame:
 NEVER = 2**62  # env.latent_every_steps for eval.latent=reset_only: no refresh after reset
 
 
-def without_latent(act: ActionFn, latent_dim: int) -> ActionFn:
+class WithoutLatent:
     """``act`` on observations whose last ``latent_dim`` entries (the normalised latent) are 0:
     VecNormalize's running mean of the latents the policy trained on (``eval.latent=mean``)."""
-    def blind(obs: np.ndarray) -> np.ndarray:
-        obs = np.array(obs, copy=True)
-        obs[..., -latent_dim:] = 0.0
-        return act(obs)
 
-    return blind
+    def __init__(self, act: ActionFn, latent_dim: int) -> None:
+        self.act, self.latent_dim = act, latent_dim
+
+    def start_trial(self) -> None:
+        restart_schedule(self.act)
+
+    def __call__(self, obs: np.ndarray) -> np.ndarray:
+        obs = np.array(obs, copy=True)
+        obs[..., -self.latent_dim:] = 0.0
+        return self.act(obs)
 
 
 class TrialRunner:
@@ -241,13 +252,12 @@ class TrialRunner:
                 f"the env gives {self.env.observation_space.shape}; evaluate with the run's own config"
             )
         self.act = action_fn(model, policy)
-        self.noise = gsde_resampler(model, policy)
         if cfg.eval.latent == "mean":
-            self.act = without_latent(self.act, cfg.env.latent_dim)
+            self.act = WithoutLatent(self.act, cfg.env.latent_dim)
         self.seed_base = cfg.eval.seed_base
 
     def __call__(self, trial: int):
-        row, trace = run_trial(self.env, self.act, self.normalizer, self.seed_base + trial, self.noise)
+        row, trace = run_trial(self.env, self.act, self.normalizer, self.seed_base + trial)
         row["trial"] = trial
         return row, trace
 

@@ -95,10 +95,10 @@ def test_reset_only_latent_is_the_first_images_for_the_whole_trial():
 
 
 def test_mean_latent_zeroes_only_the_normalised_latent_and_leaves_the_caller_s_array_alone():
-    from gaitlab.learn.evaluate import without_latent
+    from gaitlab.learn.evaluate import WithoutLatent
 
     seen = []
-    blind = without_latent(lambda obs: seen.append(obs) or obs[:2], latent_dim=3)
+    blind = WithoutLatent(lambda obs: seen.append(obs) or obs[:2], latent_dim=3)
     obs = np.arange(1.0, 8.0)[None]  # one env: 4 state entries, then a 3-d latent
     blind(obs)
     assert seen[0].tolist() == [[1.0, 2.0, 3.0, 4.0, 0.0, 0.0, 0.0]]
@@ -135,40 +135,47 @@ def _sac(env, **kwargs):
 def test_gsde_noise_is_redrawn_at_trainings_rollout_period():
     from stable_baselines3 import PPO, TD3
 
-    from gaitlab.learn.evaluate import gsde_resample_steps, gsde_resampler
+    from gaitlab.learn.evaluate import GsdeSampledPolicy, WithoutLatent, action_fn, gsde_resample_steps, start_trial
 
     sac = _sac("Pendulum-v1", train_freq=8)
     assert gsde_resample_steps(sac) == 8  # one draw per collect_rollouts call of train_freq steps
     assert gsde_resample_steps(_sac("Pendulum-v1", train_freq=8, sde_sample_freq=3)) == 3
     assert gsde_resample_steps(PPO("MlpPolicy", "Pendulum-v1", n_steps=64, batch_size=64, use_sde=True)) == 64
-    assert gsde_resampler(sac, "deterministic") is None
-    assert gsde_resampler(TD3("MlpPolicy", "Pendulum-v1", buffer_size=100), "stochastic") is None
+    assert not isinstance(action_fn(sac, "deterministic"), GsdeSampledPolicy)
+    assert not isinstance(action_fn(TD3("MlpPolicy", "Pendulum-v1", buffer_size=100), "stochastic"), GsdeSampledPolicy)
 
     obs = np.array([1.0, 0.0, 0.5], dtype=np.float32)
     first = sac.predict(obs, deterministic=False)[0]
     assert np.array_equal(first, sac.predict(obs, deterministic=False)[0])  # predict alone never redraws
-    noise = gsde_resampler(sac, "stochastic")
-    draws = []
-    for _ in range(17):
-        noise.before_step()
-        draws.append(sac.predict(obs, deterministic=False)[0])
+    act = action_fn(sac, "stochastic")
+    assert isinstance(act, GsdeSampledPolicy)
+    start_trial(act, seed=4)
+    draws = [act(obs) for _ in range(17)]
     changed = [i for i in range(1, 17) if not np.array_equal(draws[i], draws[i - 1])]
     assert changed == [8, 16]  # redrawn at steps 0, 8 and 16 only
     assert not np.array_equal(draws[0], first)
+
+    blind = WithoutLatent(act, latent_dim=1)  # eval.latent=mean keeps the schedule: a new trial redraws at once
+    start_trial(blind, seed=4)
+    assert act.steps == 0
+    assert np.array_equal(blind(obs[None]), act.model.predict(np.array([[1.0, 0.0, 0.0]], dtype=np.float32),
+                                                             deterministic=False)[0])
+    assert act.steps == 1
 
 
 def test_stochastic_sac_trials_differ_by_seed_and_repeat_with_it():
     # direct control on plain resets the same way for every seed, so before the redraw all 50
     # stochastic trials of a SAC run were one trial (multirun/offpolicy/plain-direct-sac/seed=0)
     from gaitlab.envs.locomotion import LocomotionEnv
-    from gaitlab.learn.evaluate import action_fn, gsde_resampler, run_trial
+    from gaitlab.learn.evaluate import action_fn, run_trial
 
     env = LocomotionEnv(load_config(["method=direct", "env.eval_time_limit_s=0.2"]), evaluation=True)
     try:
         model = _sac(env, train_freq=8)
-        act, noise = action_fn(model, "stochastic"), gsde_resampler(model, "stochastic")
-        final = [run_trial(env, act, _Unnormalized(), seed, noise)[0]["final_x_m"] for seed in (1, 2, 1)]
-        frozen = [run_trial(env, act, _Unnormalized(), seed)[0]["final_x_m"] for seed in (1, 2)]
+        act = action_fn(model, "stochastic")
+        final = [run_trial(env, act, _Unnormalized(), seed)[0]["final_x_m"] for seed in (1, 2, 1)]
+        frozen_act = lambda obs: model.predict(obs, deterministic=False)[0]  # noqa: E731 - predict alone, no redraw
+        frozen = [run_trial(env, frozen_act, _Unnormalized(), seed)[0]["final_x_m"] for seed in (1, 2)]
     finally:
         env.close()
     assert final[0] == final[2] and final[0] != final[1]
