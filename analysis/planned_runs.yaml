@@ -52,6 +52,13 @@
             code_env_slope_minus_time_limit_terminal, code_env_slope_minus_segments_2_3]
   seed: [0, 2]
 - issue: 11
+  title: slope screen, the bundle blind (env.vision=false; seed 0 is the vision ablation's run cut to 1.5e6 steps)
+  experiment: ablation_slope_screen
+  env: slope
+  method: cpg_mod
+  variant: code_env_slope_blind
+  seed: [1, 2, 3]
+- issue: 11
   title: vision ablation in the thesis code's slope env
   experiment: vision_ablation_code_env
   env: slope

@@ -31,6 +31,9 @@ SCREEN_EXPERIMENT = "ablation_slope_screen"
 # and none of them (gaitlab's slope defaults); a seed without a long run has them as screen rows
 BUNDLE = (("ablation_slope", "code_env_slope"), (SCREEN_EXPERIMENT, "code_env_slope"))
 GAITLAB = (("table_4_7", "default"), (SCREEN_EXPERIMENT, "default"))
+# longer runs that stand in for a screen row on their seed, cut to the budget as the references are:
+# (experiment_name, variant) -> the screen row they are (the blind bundle's seed 0 trained 5e6 steps)
+STAND_INS = {("vision_ablation_code_env", "code_env_slope"): "code_env_slope_blind"}
 ROLES = {"bundle": "all five switches (code_env_slope)", "gaitlab": "none (gaitlab's slope defaults, Table 4.7)"}
 WINDOW_STEPS = 500_000
 # a seed "escaped" the fall-at-the-start basin when fewer than half of its window's episodes fell
@@ -53,9 +56,29 @@ def _reference(candidates: Sequence[Run], like: Run, which: Sequence[tuple[str, 
     return None
 
 
+def row_label(run: Run) -> str:
+    """The screen row a run is: its variant, or the row a longer run stands in for (STAND_INS)."""
+    variant = str(run.get("variant", "default"))
+    return STAND_INS.get((str(run.get("experiment_name")), variant), variant)
+
+
+def _stand_ins(candidates: Sequence[Run], like: Run, budget: int, present: set[str]) -> list[Run]:
+    """The STAND_INS runs of ``like``'s method, seed and algorithm trained from scratch to at least
+    ``budget`` steps, one per row the screen lacks on that seed (``present``)."""
+    found: dict[str, Run] = {}
+    for run in sorted(candidates, key=lambda r: r.name):
+        pair = (str(run.get("experiment_name")), str(run.get("variant", "default")))
+        if (pair in STAND_INS and STAND_INS[pair] not in present and STAND_INS[pair] not in found
+                and run.seed == like.seed and run.get("method.name") == like.get("method.name")
+                and run.algo == like.algo and (run.timesteps or 0) >= budget
+                and not (run.meta.get("copied_from") or {})):
+            found[STAND_INS[pair]] = run
+    return list(found.values())
+
+
 def screen_groups(loaded: Sequence[Run]) -> list[tuple[int, Optional[Run], Optional[Run], list[Run]]]:
     """Per (method, seed, algorithm) of the screen: its budget, the bundle's and gaitlab's
-    reference runs (None when missing) and its other rows, ordered by variant."""
+    reference runs (None when missing) and its other rows (stand-ins included), ordered by row."""
     candidates = slope_training_runs(loaded)
     screen = [run for run in candidates if run.get("experiment_name") == SCREEN_EXPERIMENT]
     groups = []
@@ -65,7 +88,9 @@ def screen_groups(loaded: Sequence[Run]) -> list[tuple[int, Optional[Run], Optio
         bundle = _reference(candidates, members[0], BUNDLE, budget)
         gaitlab = _reference(candidates, members[0], GAITLAB, budget)
         references = {run.root for run in (bundle, gaitlab) if run is not None}
-        rows = sorted((run for run in members if run.root not in references), key=lambda r: str(r.get("variant")))
+        rows = [run for run in members if run.root not in references]
+        rows += _stand_ins(candidates, members[0], budget, {row_label(run) for run in rows})
+        rows.sort(key=row_label)
         groups.append((budget, bundle, gaitlab, rows))
     return groups
 
@@ -139,8 +164,9 @@ def screen_rows(loaded: Sequence[Run], window: int = WINDOW_STEPS) -> list[dict[
             if run is not None:  # a reference trained to the screen's budget was evaluated there too
                 own = run.get("experiment_name") == SCREEN_EXPERIMENT
                 group.append(_row(run, ROLES[role], budget, window, restores, own))
-        for run in members:
-            group.append(_row(run, str(run.get("variant")), budget, window, restored_keys(run, bundle), True))
+        for run in members:  # a stand-in was evaluated at its own, longer budget
+            own = run.get("experiment_name") == SCREEN_EXPERIMENT
+            group.append(_row(run, row_label(run), budget, window, restored_keys(run, bundle), own))
         bundle_x = group[0]["mean_final_x_m"] if bundle is not None else math.nan
         gaitlab_x = group[1 if bundle is not None else 0]["mean_final_x_m"] if gaitlab is not None else math.nan
         for row in group:
@@ -165,7 +191,8 @@ def screen_markdown(rows: Sequence[dict[str, Any]]) -> str:
     note = (f"Training episodes (train/monitor.csv) that ended in the last {window:,} of the screen's {budget:,} "
             f"timesteps; the two references are longer runs of the same seed cut to that budget (a constant "
             f"learning rate makes their first steps independent of their length), or for a seed without such a run "
-            f"the screen's own code_env_slope and default rows. Kept: mean final x placed from gaitlab's defaults (0) "
+            f"the screen's own code_env_slope and default rows; code_env_slope_blind's seed 0 is likewise "
+            f"vision_ablation_code_env's run. Kept: mean final x placed from gaitlab's defaults (0) "
             f"to code_env_slope (1), per seed; a row that keeps little names a switch the bundle needs, or, "
             f"the budget being short, one without which it learns later. "
             f"Evaluation: the screen's own sampled trials of its best model (references trained longer: see their "
@@ -228,11 +255,11 @@ def screen_curves(loaded: Sequence[Run], bucket_steps: int = CURVE_BUCKET_STEPS)
             episodes["from_timesteps"] = (episodes["timesteps"] // bucket_steps) * bucket_steps
             curve = (episodes.groupby("from_timesteps", as_index=False)["x_m"].mean()
                      .rename(columns={"x_m": "mean_final_x_m"}))
-            label = ROLES.get(role, str(run.get("variant")))
+            label = ROLES.get(role, row_label(run))
             curves.append({"role": role, "label": label, "seed": run.seed, "run": run.name, "curve": curve})
     return curves
 
 
 __all__ = ["ESCAPE_FELL_SHARE", "SCREEN_EXPERIMENT", "WINDOW_STEPS", "escaped", "kept_share", "seed_summary",
-           "seed_summary_markdown", "screen_curves", "screen_groups", "screen_markdown",
+           "seed_summary_markdown", "row_label", "screen_curves", "screen_groups", "screen_markdown",
            "screen_rows", "window_numbers"]

@@ -691,6 +691,27 @@ def test_slope_screen_is_a_table_and_a_figure_and_a_missing_gap_gives_no_kept_sh
     assert math.isnan(slope_screen.kept_share(2.0, 1.0, 1.0)) and math.isnan(slope_screen.kept_share(2.0, 1.0, 3.0))
 
 
+def test_the_blind_bundle_s_long_run_stands_in_for_its_screen_row_cut_to_the_budget(slope_screen_runs):
+    _edit_config(slope_screen_runs / "ablation_slope" / "code_env_slope" / "slope-cpg_mod" / "seed=0", "env.vision", True)
+    bundle = {"experiment_name": "vision_ablation_code_env", "variant": "code_env_slope", "env.start_pose": "stand",
+              "env.time_limit_terminal": True, "env.vision": False}
+    _slope_copy(slope_screen_runs / "vision_ablation_code_env" / "slope-cpg_mod" / "seed=0", bundle,
+                "1,100,1.0,1000,0.1,False,True\n2,100,2.0,2500,0.3,False,True\n3,100,3.0,3900,0.6,False,False\n"
+                "4,100,4.0,8000,9.0,False,False\n", timesteps=10_000)
+    rows = slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000)
+    assert [r["row"] for r in rows][2:] == ["code_env_slope_blind", "code_env_slope_minus_stand"]
+    blind = rows[2]
+    # episodes ending in (2000, 4000]: 0.3 m (fell) and 0.6 m; the 9 m one at 8,000 is past the screen's budget
+    assert (blind["episodes"], blind["mean_final_x_m"], blind["fell_share"]) == (2, pytest.approx(0.45), 0.5)
+    assert blind["restores"] == "env.vision=false" and blind["eval_trials"] == 0  # evaluated at 10,000, not here
+    assert blind["run"] == "vision_ablation_code_env/slope-cpg_mod/seed=0"
+    summary = {r["row"]: r for r in slope_screen.seed_summary(rows)}
+    assert (summary["code_env_slope_blind"]["escaped"], summary["code_env_slope_blind"]["n_seeds"]) == (0, 1)
+    curves = [c for c in slope_screen.screen_curves(collect.load_runs([slope_screen_runs]), bucket_steps=2000)
+              if c["label"] == "code_env_slope_blind"]
+    assert len(curves) == 1 and curves[0]["curve"]["mean_final_x_m"].tolist() == pytest.approx([0.1, 0.45])
+
+
 def _screen_seed_1(root: Path) -> None:
     """Seed 1 of the screen with no long runs: its own code_env_slope row (one episode, 6 m, standing)
     and a minus_stand row (one episode, 1.5 m, fell), both ending at 3,000 of a 4,000-step budget."""
