@@ -1,0 +1,9 @@
+- algo=sac
+- seed=0
+- experiment=offpolicy
+- env=slope
+- ppo=slope_small
+- train.n_workers=1
+- train.update_threads=1
+- train.progress_bar=False
+- eval.n_workers=1
