@@ -474,7 +474,7 @@ def slope_screen_curves(loaded: Sequence[Run], path: Path) -> Path:
     rows = sorted({c["label"] for c in curves if c["role"] == "row"})
     colors = {"bundle": "black", "gaitlab": "0.5", **{label: plt.get_cmap("tab10")(i % 10) for i, label in enumerate(rows)}}
     seeds = sorted({c["seed"] for c in curves})
-    styles = {seed: ("-", "--", ":", "-.")[i % 4] for i, seed in enumerate(seeds)}
+    styles = {seed: LINE_STYLES[i % len(LINE_STYLES)] for i, seed in enumerate(seeds)}
     for c in curves:
         color = colors[c["role"]] if c["role"] != "row" else colors[c["label"]]
         label = c["label"].replace("code_env_slope_minus_", "minus ")
