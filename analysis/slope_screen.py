@@ -42,15 +42,20 @@ ESCAPE_FELL_SHARE = 0.5
 CURVE_BUCKET_STEPS = 100_000
 
 
+def _stands_for(run: Run, like: Run, budget: int) -> bool:
+    """Whether ``run`` has ``like``'s method, seed and algorithm and trained from scratch to at least
+    ``budget`` steps (a fork's early steps are another run's), so it can be cut to ``like``'s budget."""
+    return (run.seed == like.seed and run.get("method.name") == like.get("method.name") and run.algo == like.algo
+            and (run.timesteps or 0) >= budget and not (run.meta.get("copied_from") or {}))
+
+
 def _reference(candidates: Sequence[Run], like: Run, which: Sequence[tuple[str, str]], budget: int) -> Optional[Run]:
     """The first run of ``which``'s (experiment, variant) pairs with ``like``'s method, seed and
     algorithm trained at least ``budget`` steps from scratch (a fork's early steps are another run's)."""
     for experiment_variant in which:
         matches = [run for run in candidates
                    if (run.get("experiment_name"), run.get("variant", "default")) == experiment_variant
-                   and run.seed == like.seed and run.get("method.name") == like.get("method.name")
-                   and run.algo == like.algo and (run.timesteps or 0) >= budget
-                   and not (run.meta.get("copied_from") or {})]
+                   and _stands_for(run, like, budget)]
         if matches:
             return sorted(matches, key=lambda run: run.name)[0]
     return None
@@ -69,9 +74,7 @@ def _stand_ins(candidates: Sequence[Run], like: Run, budget: int, present: set[s
     for run in sorted(candidates, key=lambda r: r.name):
         pair = (str(run.get("experiment_name")), str(run.get("variant", "default")))
         if (pair in STAND_INS and STAND_INS[pair] not in present and STAND_INS[pair] not in found
-                and run.seed == like.seed and run.get("method.name") == like.get("method.name")
-                and run.algo == like.algo and (run.timesteps or 0) >= budget
-                and not (run.meta.get("copied_from") or {})):
+                and _stands_for(run, like, budget)):
             found[STAND_INS[pair]] = run
     return list(found.values())
 
