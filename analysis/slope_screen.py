@@ -20,7 +20,7 @@ from typing import Any, Optional, Sequence
 import pandas as pd
 
 from analysis import collect
-from analysis.ablation import seeds_fisher_p
+from analysis.ablation import paired_sign_p, seeds_fisher_p
 from analysis.collect import Run
 from analysis.formatting import fmt, fmt_int, markdown_table
 from analysis.training_episodes import slope_training_runs
@@ -209,9 +209,22 @@ def escaped(row: dict[str, Any], fell_share: float = ESCAPE_FELL_SHARE) -> bool:
     return bool(row["episodes"]) and row["fell_share"] < fell_share
 
 
+def _paired_with_bundle(members: Sequence[dict[str, Any]], bundle: Sequence[dict[str, Any]],
+                        fell_share: float) -> dict[str, Any]:
+    """A row's seeds against the bundle's on the same seeds: the bundle's escapes there, the seeds the row
+    lost (bundle escaped, row did not) and gained, and the paired sign test's p."""
+    bundle_by_seed = {r["seed"]: escaped(r, fell_share) for r in bundle}
+    shared = [r for r in members if r["seed"] in bundle_by_seed]
+    lost = sum(bundle_by_seed[r["seed"]] and not escaped(r, fell_share) for r in shared)
+    gained = sum(escaped(r, fell_share) and not bundle_by_seed[r["seed"]] for r in shared)
+    return {"shared_seeds": len(shared), "bundle_escaped_on_shared": sum(bundle_by_seed[r["seed"]] for r in shared),
+            "lost": lost, "gained": gained, "sign_p_vs_bundle": paired_sign_p(lost, gained)}
+
+
 def seed_summary(rows: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL_SHARE) -> list[dict[str, Any]]:
-    """Per screen row (the references first): its seeds, how many escaped the fall basin, and the
-    two-sided Fisher exact p of that count against the bundle's (seeds are the unit)."""
+    """Per screen row (the references first): its seeds, how many escaped the fall basin, the two-sided
+    Fisher exact p of that count against the bundle's (seeds are the unit), and the same-seed comparison
+    with the bundle (:func:`_paired_with_bundle`)."""
     by_row: dict[str, list[dict[str, Any]]] = {}
     for row in rows:
         by_row.setdefault(row["row"], []).append(row)
@@ -223,25 +236,40 @@ def seed_summary(rows: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL
     for label in labels:
         members = sorted(by_row[label], key=lambda r: r["seed"])
         count = sum(escaped(r, fell_share) for r in members)
-        p = (seeds_fisher_p(count, len(members), bundle_escaped, len(bundle))
-             if bundle and label != ROLES["bundle"] else math.nan)
+        compared = bool(bundle) and label != ROLES["bundle"]
+        p = seeds_fisher_p(count, len(members), bundle_escaped, len(bundle)) if compared else math.nan
+        paired = (_paired_with_bundle(members, bundle, fell_share) if compared else
+                  {"shared_seeds": 0, "bundle_escaped_on_shared": 0, "lost": 0, "gained": 0,
+                   "sign_p_vs_bundle": math.nan})
         summary.append({"row": label, "seeds": ", ".join(str(r["seed"]) for r in members),
                         "escaped_seeds": ", ".join(str(r["seed"]) for r in members if escaped(r, fell_share)),
                         "escaped": count, "n_seeds": len(members),
                         "mean_final_x_m": float(pd.Series([r["mean_final_x_m"] for r in members]).mean()),
-                        "fisher_p_vs_bundle": p})
+                        "fisher_p_vs_bundle": p, **paired})
     return summary
 
 
 def seed_summary_markdown(summary: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL_SHARE) -> str:
     """Markdown of :func:`seed_summary`."""
     headers = ["Row", "Seeds", "Escaped the fall basin", "Seeds escaped", "Mean final x over seeds [m]",
-               "Fisher p vs the bundle"]
+               "Fisher p vs the bundle", "Bundle on the same seeds", "Lost / gained on the same seeds",
+               "Paired sign p"]
+
+    def p_cell(p: float) -> str:
+        return "—" if math.isnan(p) else fmt(p, 2)
+
     body = [[r["row"], r["seeds"], f"{r['escaped']}/{r['n_seeds']}", r["escaped_seeds"] or "—", fmt(r["mean_final_x_m"]),
-             "—" if math.isnan(r["fisher_p_vs_bundle"]) else fmt(r["fisher_p_vs_bundle"], 2)] for r in summary]
+             p_cell(r["fisher_p_vs_bundle"]),
+             f"{r['bundle_escaped_on_shared']}/{r['shared_seeds']}" if r["shared_seeds"] else "—",
+             f"{r['lost']} / {r['gained']}" if r["shared_seeds"] else "—", p_cell(r["sign_p_vs_bundle"])]
+            for r in summary]
     note = (f"A seed escaped when fewer than {100 * fell_share:.0f} % of the training episodes of its window fell "
             f"(the per-seed table above). Fisher p: two-sided exact test of the escaped counts against the bundle's, "
-            f"seeds as the unit.")
+            f"seeds as the unit. Same seeds: the bundle's runs on this row's seeds; lost = seeds where the bundle "
+            f"escaped and this row did not, gained = the reverse; the paired sign p is the two-sided binomial test "
+            f"of lost against gained (— when no seed disagrees). The leave-one-out rows were run on the seeds where "
+            f"the bundle escaped, so 'lost' there reads as 'this switch is needed for the escape seen on that seed', "
+            f"not as a rate.")
     return "\n\n".join(["### Slope env screen over seeds: how often each row escapes the fall basin",
                         markdown_table(headers, body), note])
 

@@ -824,10 +824,17 @@ def test_the_screen_counts_per_row_the_seeds_that_left_the_fall_basin_and_tests_
     assert minus_stand["fisher_p_vs_bundle"] == pytest.approx(1 / 3)
     assert gaitlab["fisher_p_vs_bundle"] == pytest.approx(1 / 3)
     assert minus_stand["mean_final_x_m"] == pytest.approx((2.5 + 1.5) / 2)
+    # same seeds: the bundle escaped on both of minus_stand's seeds and minus_stand on neither; the exact
+    # sign test of 2 lost against 0 gained is 2 * 0.5**2; gaitlab's one seed (0) gives 2 * 0.5 = 1
+    assert (minus_stand["bundle_escaped_on_shared"], minus_stand["shared_seeds"]) == (2, 2)
+    assert (minus_stand["lost"], minus_stand["gained"], minus_stand["sign_p_vs_bundle"]) == (2, 0, pytest.approx(0.5))
+    assert (gaitlab["lost"], gaitlab["gained"], gaitlab["sign_p_vs_bundle"]) == (1, 0, pytest.approx(1.0))
+    assert math.isnan(bundle["sign_p_vs_bundle"]) and bundle["shared_seeds"] == 0
     assert list(summary) == ["all five switches (code_env_slope)", "none (gaitlab's slope defaults, Table 4.7)",
                              "code_env_slope_minus_stand"]
     markdown = slope_screen.seed_summary_markdown(list(summary.values()))
-    assert "| code_env_slope_minus_stand | 0, 1 | 0/2 | — | 2.00 | 0.33 |" in markdown
+    assert "| code_env_slope_minus_stand | 0, 1 | 0/2 | — | 2.00 | 0.33 | 2/2 | 2 / 0 | 0.50 |" in markdown
+    assert "| all five switches (code_env_slope) | 0, 1 | 2/2 | 0, 1 | 6.62 | — | — | — | — |" in markdown
     make_tables.main([str(slope_screen_runs), "--out", str(tmp_path / "out")])
     written = pd.read_csv(tmp_path / "out" / "slope_screen_seeds.csv").set_index("row")
     assert written.loc["code_env_slope_minus_stand", "escaped"] == 0
