@@ -110,16 +110,6 @@ def seeds_fisher_p(reached: int, seeds: int, reference_reached: int, reference_s
     return float(stats.fisher_exact(table, alternative="two-sided").pvalue)
 
 
-def paired_sign_p(lost: int, gained: int) -> float:
-    """Two-sided exact sign test on paired seeds: of the seeds where two variants disagree, ``lost``
-    went the reference's way and ``gained`` the other's; NaN when no seed disagrees.
-
-    Pairs share a seed (its initial weights and terrain draws), so only the disagreeing ones carry evidence."""
-    if lost + gained == 0:
-        return math.nan
-    return float(stats.binomtest(lost, lost + gained, 0.5, alternative="two-sided").pvalue)
-
-
 def _crossings(group: AblationGroup, reward_threshold: float) -> list[Optional[int]]:
     """Per seed, the first timestep whose ep_rew_mean reaches the threshold (None: never)."""
     return [collect.first_reward_crossing(run, reward_threshold) for run in group.runs]

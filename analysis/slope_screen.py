@@ -20,7 +20,7 @@ from typing import Any, Optional, Sequence
 import pandas as pd
 
 from analysis import collect
-from analysis.ablation import paired_sign_p, seeds_fisher_p
+from analysis.ablation import seeds_fisher_p
 from analysis.collect import Run
 from analysis.formatting import fmt, fmt_int, markdown_table
 from analysis.training_episodes import slope_training_runs
@@ -128,6 +128,20 @@ def restored_keys(row: Run, bundle: Optional[Run]) -> str:
     return ", ".join(f"{k}={collect._format_value(mine.get(k))}" for k in keys) or "nothing"
 
 
+def replayed_steps(run: Run, bundle: Optional[Run]) -> float:
+    """Timesteps through which ``run``'s training episodes are the bundle's, episode for episode (length
+    and final x): a switch that acts late leaves the same seed's run identical until it first acts.
+    0 when the first episodes differ, NaN without a bundle."""
+    if bundle is None:
+        return math.nan
+    mine, theirs = runs.load_monitor(run.root), runs.load_monitor(bundle.root)
+    shared = min(len(mine), len(theirs))
+    columns = ["l", "x_m"]
+    same = (mine[columns].iloc[:shared].to_numpy() == theirs[columns].iloc[:shared].to_numpy()).all(axis=1)
+    identical = shared if same.all() else int(same.argmin())
+    return float(mine["timesteps"].iloc[identical - 1]) if identical else 0.0
+
+
 NO_EVALUATION = {"eval_policy": "", "eval_successes": 0, "eval_trials": 0, "eval_mean_final_x_m": math.nan}
 
 
@@ -169,11 +183,13 @@ def screen_rows(loaded: Sequence[Run], window: int = WINDOW_STEPS) -> list[dict[
                 group.append(_row(run, ROLES[role], budget, window, restores, own))
         for run in members:  # a stand-in was evaluated at its own, longer budget
             own = run.get("experiment_name") == SCREEN_EXPERIMENT
-            group.append(_row(run, row_label(run), budget, window, restored_keys(run, bundle), own))
+            group.append({**_row(run, row_label(run), budget, window, restored_keys(run, bundle), own),
+                          "replays_bundle_until": replayed_steps(run, bundle)})
         bundle_x = group[0]["mean_final_x_m"] if bundle is not None else math.nan
         gaitlab_x = group[1 if bundle is not None else 0]["mean_final_x_m"] if gaitlab is not None else math.nan
         for row in group:
             row["kept"] = kept_share(row["mean_final_x_m"], bundle_x, gaitlab_x)
+            row.setdefault("replays_bundle_until", math.nan)
         rows += group
     return rows
 
@@ -181,14 +197,16 @@ def screen_rows(loaded: Sequence[Run], window: int = WINDOW_STEPS) -> list[dict[
 def screen_markdown(rows: Sequence[dict[str, Any]]) -> str:
     """Markdown of :func:`screen_rows`."""
     headers = ["Row", "Switch put back (vs code_env_slope)", "Seed", "Episodes", "Mean final x [m]", "Kept",
-               "Farthest [m]", "Reached 10 m", "Fell", "Mean return", "Evaluation (sampled)"]
+               "Farthest [m]", "Reached 10 m", "Fell", "Mean return", "Evaluation (sampled)",
+               "The bundle's run until"]
     body = []
     for r in rows:
         evaluation = (f"{r['eval_successes']}/{r['eval_trials']}, {fmt(r['eval_mean_final_x_m'])} m"
                       if r["eval_trials"] else "—")
         body.append([r["row"], r["restores"], str(r["seed"]), fmt_int(r["episodes"]), fmt(r["mean_final_x_m"]),
                      fmt(r["kept"]), fmt(r["max_final_x_m"]), f"{100 * r['reached_goal_share']:.0f} %",
-                     f"{100 * r['fell_share']:.0f} %", fmt_int(r["mean_return"]), evaluation])
+                     f"{100 * r['fell_share']:.0f} %", fmt_int(r["mean_return"]), evaluation,
+                     "—" if math.isnan(r["replays_bundle_until"]) else fmt_int(r["replays_bundle_until"])])
     window = (rows[0]["budget"] - rows[0]["window_from"]) if rows else WINDOW_STEPS
     budget = rows[0]["budget"] if rows else 0
     note = (f"Training episodes (train/monitor.csv) that ended in the last {window:,} of the screen's {budget:,} "
@@ -199,7 +217,8 @@ def screen_markdown(rows: Sequence[dict[str, Any]]) -> str:
             f"to code_env_slope (1), per seed; a row that keeps little names a switch the bundle needs, or, "
             f"the budget being short, one without which it learns later. "
             f"Evaluation: the screen's own sampled trials of its best model (references trained longer: see their "
-            f"own tables, evaluated at their full budget).")
+            f"own tables, evaluated at their full budget). The bundle's run until: the timesteps through which the "
+            f"row's training episodes are the same seed's bundle run's, episode for episode (0: from the first).")
     return "\n\n".join(["### Slope env screen: code_env_slope with one switch put back", markdown_table(headers, body),
                         note])
 
@@ -209,22 +228,18 @@ def escaped(row: dict[str, Any], fell_share: float = ESCAPE_FELL_SHARE) -> bool:
     return bool(row["episodes"]) and row["fell_share"] < fell_share
 
 
-def _paired_with_bundle(members: Sequence[dict[str, Any]], bundle: Sequence[dict[str, Any]],
-                        fell_share: float) -> dict[str, Any]:
-    """A row's seeds against the bundle's on the same seeds: the bundle's escapes there, the seeds the row
-    lost (bundle escaped, row did not) and gained, and the paired sign test's p."""
+def _bundle_on_same_seeds(members: Sequence[dict[str, Any]], bundle: Sequence[dict[str, Any]],
+                          fell_share: float) -> tuple[int, int]:
+    """(seeds of this row the bundle also ran, how many of those the bundle escaped on)."""
     bundle_by_seed = {r["seed"]: escaped(r, fell_share) for r in bundle}
-    shared = [r for r in members if r["seed"] in bundle_by_seed]
-    lost = sum(bundle_by_seed[r["seed"]] and not escaped(r, fell_share) for r in shared)
-    gained = sum(escaped(r, fell_share) and not bundle_by_seed[r["seed"]] for r in shared)
-    return {"shared_seeds": len(shared), "bundle_escaped_on_shared": sum(bundle_by_seed[r["seed"]] for r in shared),
-            "lost": lost, "gained": gained, "sign_p_vs_bundle": paired_sign_p(lost, gained)}
+    shared = [bundle_by_seed[r["seed"]] for r in members if r["seed"] in bundle_by_seed]
+    return len(shared), sum(shared)
 
 
 def seed_summary(rows: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL_SHARE) -> list[dict[str, Any]]:
     """Per screen row (the references first): its seeds, how many escaped the fall basin, the two-sided
-    Fisher exact p of that count against the bundle's (seeds are the unit), and the same-seed comparison
-    with the bundle (:func:`_paired_with_bundle`)."""
+    Fisher exact p of that count against the bundle's (seeds are the unit), and how often the bundle escaped
+    on the row's own seeds (the leave-one-out rows run where it did)."""
     by_row: dict[str, list[dict[str, Any]]] = {}
     for row in rows:
         by_row.setdefault(row["row"], []).append(row)
@@ -238,38 +253,31 @@ def seed_summary(rows: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL
         count = sum(escaped(r, fell_share) for r in members)
         compared = bool(bundle) and label != ROLES["bundle"]
         p = seeds_fisher_p(count, len(members), bundle_escaped, len(bundle)) if compared else math.nan
-        paired = (_paired_with_bundle(members, bundle, fell_share) if compared else
-                  {"shared_seeds": 0, "bundle_escaped_on_shared": 0, "lost": 0, "gained": 0,
-                   "sign_p_vs_bundle": math.nan})
+        shared, bundle_escaped_on_shared = _bundle_on_same_seeds(members, bundle, fell_share) if compared else (0, 0)
         summary.append({"row": label, "seeds": ", ".join(str(r["seed"]) for r in members),
                         "escaped_seeds": ", ".join(str(r["seed"]) for r in members if escaped(r, fell_share)),
                         "escaped": count, "n_seeds": len(members),
                         "mean_final_x_m": float(pd.Series([r["mean_final_x_m"] for r in members]).mean()),
-                        "fisher_p_vs_bundle": p, **paired})
+                        "fisher_p_vs_bundle": p, "shared_seeds": shared,
+                        "bundle_escaped_on_shared": bundle_escaped_on_shared})
     return summary
 
 
 def seed_summary_markdown(summary: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL_SHARE) -> str:
     """Markdown of :func:`seed_summary`."""
     headers = ["Row", "Seeds", "Escaped the fall basin", "Seeds escaped", "Mean final x over seeds [m]",
-               "Fisher p vs the bundle", "Bundle on the same seeds", "Lost / gained on the same seeds",
-               "Paired sign p"]
-
-    def p_cell(p: float) -> str:
-        return "—" if math.isnan(p) else fmt(p, 2)
-
+               "Fisher p vs the bundle", "Bundle on the same seeds"]
     body = [[r["row"], r["seeds"], f"{r['escaped']}/{r['n_seeds']}", r["escaped_seeds"] or "—", fmt(r["mean_final_x_m"]),
-             p_cell(r["fisher_p_vs_bundle"]),
-             f"{r['bundle_escaped_on_shared']}/{r['shared_seeds']}" if r["shared_seeds"] else "—",
-             f"{r['lost']} / {r['gained']}" if r["shared_seeds"] else "—", p_cell(r["sign_p_vs_bundle"])]
-            for r in summary]
+             "—" if math.isnan(r["fisher_p_vs_bundle"]) else fmt(r["fisher_p_vs_bundle"], 2),
+             f"{r['bundle_escaped_on_shared']}/{r['shared_seeds']}" if r["shared_seeds"] else "—"] for r in summary]
     note = (f"A seed escaped when fewer than {100 * fell_share:.0f} % of the training episodes of its window fell "
-            f"(the per-seed table above). Fisher p: two-sided exact test of the escaped counts against the bundle's, "
-            f"seeds as the unit. Same seeds: the bundle's runs on this row's seeds; lost = seeds where the bundle "
-            f"escaped and this row did not, gained = the reverse; the paired sign p is the two-sided binomial test "
-            f"of lost against gained (— when no seed disagrees). The leave-one-out rows were run on the seeds where "
-            f"the bundle escaped, so 'lost' there reads as 'this switch is needed for the escape seen on that seed', "
-            f"not as a rate.")
+            f"(the per-seed table above). Fisher p: two-sided exact test of the escaped counts against all the "
+            f"bundle's seeds, seeds as the unit. Bundle on the same seeds: its escapes on this row's seeds. The "
+            f"leave-one-out rows were run on seeds where the bundle escaped, so a same-seed comparison is not a test: "
+            f"a switch that acts from the first step (start pose, observation, physics, terrain) makes the run a "
+            f"fresh draw that escapes at the bundle's rate even if the switch does nothing, and the seeds were chosen "
+            f"for the bundle's escape; a switch that acts later (the time limit) replays the bundle's run until it "
+            f"first acts.")
     return "\n\n".join(["### Slope env screen over seeds: how often each row escapes the fall basin",
                         markdown_table(headers, body), note])
 

@@ -691,6 +691,21 @@ def test_slope_screen_is_a_table_and_a_figure_and_a_missing_gap_gives_no_kept_sh
     assert math.isnan(slope_screen.kept_share(2.0, 1.0, 1.0)) and math.isnan(slope_screen.kept_share(2.0, 1.0, 3.0))
 
 
+def test_a_screen_row_says_how_long_it_replays_the_bundle_s_run_of_its_seed(slope_screen_runs):
+    late = {"experiment_name": "ablation_slope_screen", "variant": "code_env_slope_minus_time_limit_terminal",
+            "env.start_pose": "stand", "env.time_limit_terminal": False, "train.total_timesteps": 4000}
+    # the bundle's first two episodes (100 steps, 0.2 m; 100 steps, 4.0 m), then a time-limit episode of its own
+    _slope_copy(slope_screen_runs / "ablation_slope_screen" / late["variant"] / "slope-cpg_mod" / "seed=0", late,
+                "4,100,1.0,1500,0.2,False,True\n5,100,2.0,2500,4.0,False,False\n6,100,3.0,3950,4.2,False,False\n",
+                timesteps=4000)
+    rows = {r["row"]: r for r in slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000)}
+    assert rows[late["variant"]]["replays_bundle_until"] == 2500
+    assert rows["code_env_slope_minus_stand"]["replays_bundle_until"] == 0  # its first episode ends at 3.0 m, not 0.2
+    assert math.isnan(rows["all five switches (code_env_slope)"]["replays_bundle_until"])
+    markdown = slope_screen.screen_markdown(list(rows.values()))
+    assert "| env.time_limit_terminal=false | 0 | 2 | 4.10 |" in markdown and markdown.count("| 2,500 |") == 1
+
+
 def test_the_blind_bundle_s_long_run_stands_in_for_its_screen_row_cut_to_the_budget(slope_screen_runs):
     _edit_config(slope_screen_runs / "ablation_slope" / "code_env_slope" / "slope-cpg_mod" / "seed=0", "env.vision", True)
     bundle = {"experiment_name": "vision_ablation_code_env", "variant": "code_env_slope", "env.start_pose": "stand",
@@ -824,17 +839,14 @@ def test_the_screen_counts_per_row_the_seeds_that_left_the_fall_basin_and_tests_
     assert minus_stand["fisher_p_vs_bundle"] == pytest.approx(1 / 3)
     assert gaitlab["fisher_p_vs_bundle"] == pytest.approx(1 / 3)
     assert minus_stand["mean_final_x_m"] == pytest.approx((2.5 + 1.5) / 2)
-    # same seeds: the bundle escaped on both of minus_stand's seeds and minus_stand on neither; the exact
-    # sign test of 2 lost against 0 gained is 2 * 0.5**2; gaitlab's one seed (0) gives 2 * 0.5 = 1
+    # the bundle escaped on both of minus_stand's seeds and on gaitlab's one (seed 0); it is not compared with itself
     assert (minus_stand["bundle_escaped_on_shared"], minus_stand["shared_seeds"]) == (2, 2)
-    assert (minus_stand["lost"], minus_stand["gained"], minus_stand["sign_p_vs_bundle"]) == (2, 0, pytest.approx(0.5))
-    assert (gaitlab["lost"], gaitlab["gained"], gaitlab["sign_p_vs_bundle"]) == (1, 0, pytest.approx(1.0))
-    assert math.isnan(bundle["sign_p_vs_bundle"]) and bundle["shared_seeds"] == 0
+    assert (gaitlab["bundle_escaped_on_shared"], gaitlab["shared_seeds"]) == (1, 1) and bundle["shared_seeds"] == 0
     assert list(summary) == ["all five switches (code_env_slope)", "none (gaitlab's slope defaults, Table 4.7)",
                              "code_env_slope_minus_stand"]
     markdown = slope_screen.seed_summary_markdown(list(summary.values()))
-    assert "| code_env_slope_minus_stand | 0, 1 | 0/2 | — | 2.00 | 0.33 | 2/2 | 2 / 0 | 0.50 |" in markdown
-    assert "| all five switches (code_env_slope) | 0, 1 | 2/2 | 0, 1 | 6.62 | — | — | — | — |" in markdown
+    assert "| code_env_slope_minus_stand | 0, 1 | 0/2 | — | 2.00 | 0.33 | 2/2 |" in markdown
+    assert "| all five switches (code_env_slope) | 0, 1 | 2/2 | 0, 1 | 6.62 | — | — |" in markdown
     make_tables.main([str(slope_screen_runs), "--out", str(tmp_path / "out")])
     written = pd.read_csv(tmp_path / "out" / "slope_screen_seeds.csv").set_index("row")
     assert written.loc["code_env_slope_minus_stand", "escaped"] == 0
