@@ -44,6 +44,13 @@
   variant: default
   seed: [1, 2, 3]
 - issue: 11
+  title: slope screen, the bundle and gaitlab's defaults to ten seeds (0/10 against 5/10 gives Fisher p = 0.03)
+  experiment: ablation_slope_screen
+  env: slope
+  method: cpg_mod
+  variant: [code_env_slope, default]
+  seed: [4, 5, 6, 7, 8, 9]
+- issue: 11
   title: slope screen, leave-one-out rows on the seeds where the bundle learned (1.5e6 steps)
   experiment: ablation_slope_screen
   env: slope
