@@ -259,17 +259,19 @@ def seed_summary(rows: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL
                         "escaped": count, "n_seeds": len(members),
                         "mean_final_x_m": float(pd.Series([r["mean_final_x_m"] for r in members]).mean()),
                         "fisher_p_vs_bundle": p, "shared_seeds": shared,
-                        "bundle_escaped_on_shared": bundle_escaped_on_shared})
+                        "bundle_escaped_on_shared": bundle_escaped_on_shared,
+                        "replaying_seeds": sum(r["replays_bundle_until"] > 0 for r in members)})
     return summary
 
 
 def seed_summary_markdown(summary: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL_SHARE) -> str:
     """Markdown of :func:`seed_summary`."""
     headers = ["Row", "Seeds", "Escaped the fall basin", "Seeds escaped", "Mean final x over seeds [m]",
-               "Fisher p vs the bundle", "Bundle on the same seeds"]
+               "Fisher p vs the bundle", "Bundle on the same seeds", "Seeds that began as the bundle's run"]
     body = [[r["row"], r["seeds"], f"{r['escaped']}/{r['n_seeds']}", r["escaped_seeds"] or "—", fmt(r["mean_final_x_m"]),
              "—" if math.isnan(r["fisher_p_vs_bundle"]) else fmt(r["fisher_p_vs_bundle"], 2),
-             f"{r['bundle_escaped_on_shared']}/{r['shared_seeds']}" if r["shared_seeds"] else "—"] for r in summary]
+             f"{r['bundle_escaped_on_shared']}/{r['shared_seeds']}" if r["shared_seeds"] else "—",
+             str(r["replaying_seeds"]) if r["shared_seeds"] else "—"] for r in summary]
     note = (f"A seed escaped when fewer than {100 * fell_share:.0f} % of the training episodes of its window fell "
             f"(the per-seed table above). Fisher p: two-sided exact test of the escaped counts against all the "
             f"bundle's seeds, seeds as the unit. Bundle on the same seeds: its escapes on this row's seeds. The "
@@ -277,7 +279,8 @@ def seed_summary_markdown(summary: Sequence[dict[str, Any]], fell_share: float =
             f"a switch that acts from the first step (start pose, observation, physics, terrain) makes the run a "
             f"fresh draw that escapes at the bundle's rate even if the switch does nothing, and the seeds were chosen "
             f"for the bundle's escape; a switch that acts later (the time limit) replays the bundle's run until it "
-            f"first acts.")
+            f"first acts (seeds that began as the bundle's run: the per-seed table's last column is above 0), and "
+            f"such a seed counts toward the basin question only if it diverged before the bundle escaped.")
     return "\n\n".join(["### Slope env screen over seeds: how often each row escapes the fall basin",
                         markdown_table(headers, body), note])
 

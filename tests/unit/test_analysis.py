@@ -704,6 +704,8 @@ def test_a_screen_row_says_how_long_it_replays_the_bundle_s_run_of_its_seed(slop
     assert math.isnan(rows["all five switches (code_env_slope)"]["replays_bundle_until"])
     markdown = slope_screen.screen_markdown(list(rows.values()))
     assert "| env.time_limit_terminal=false | 0 | 2 | 4.10 |" in markdown and markdown.count("| 2,500 |") == 1
+    summary = {r["row"]: r for r in slope_screen.seed_summary(list(rows.values()))}
+    assert summary[late["variant"]]["replaying_seeds"] == 1 and summary["code_env_slope_minus_stand"]["replaying_seeds"] == 0
 
 
 def test_the_blind_bundle_s_long_run_stands_in_for_its_screen_row_cut_to_the_budget(slope_screen_runs):
@@ -845,8 +847,8 @@ def test_the_screen_counts_per_row_the_seeds_that_left_the_fall_basin_and_tests_
     assert list(summary) == ["all five switches (code_env_slope)", "none (gaitlab's slope defaults, Table 4.7)",
                              "code_env_slope_minus_stand"]
     markdown = slope_screen.seed_summary_markdown(list(summary.values()))
-    assert "| code_env_slope_minus_stand | 0, 1 | 0/2 | — | 2.00 | 0.33 | 2/2 |" in markdown
-    assert "| all five switches (code_env_slope) | 0, 1 | 2/2 | 0, 1 | 6.62 | — | — |" in markdown
+    assert "| code_env_slope_minus_stand | 0, 1 | 0/2 | — | 2.00 | 0.33 | 2/2 | 0 |" in markdown
+    assert "| all five switches (code_env_slope) | 0, 1 | 2/2 | 0, 1 | 6.62 | — | — | — |" in markdown
     make_tables.main([str(slope_screen_runs), "--out", str(tmp_path / "out")])
     written = pd.read_csv(tmp_path / "out" / "slope_screen_seeds.csv").set_index("row")
     assert written.loc["code_env_slope_minus_stand", "escaped"] == 0
