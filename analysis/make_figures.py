@@ -16,7 +16,7 @@ import math
 import sys
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Optional, Sequence
+from typing import Any, Callable, Optional, Sequence
 
 import matplotlib
 
@@ -470,22 +470,36 @@ def slope_screen_curves(loaded: Sequence[Run], path: Path) -> Path:
     if not curves:
         raise Skip("no finished slope screen runs; produce them with: "
                    "python -m gaitlab --multirun experiment=ablation_slope_screen seed=0")
-    fig, ax = plt.subplots(figsize=(9.5, 5.2))
+    seeds = sorted({c["seed"] for c in curves})
+    n_cols = min(3, len(seeds))
+    n_rows = math.ceil(len(seeds) / n_cols)
+    fig, axes = plt.subplots(n_rows, n_cols, figsize=(5.2 * n_cols, 3.9 * n_rows), sharex=True, sharey=True,
+                             squeeze=False)
     rows = sorted({c["label"] for c in curves if c["role"] == "row"})
     colors = {"bundle": "black", "gaitlab": "0.5", **{label: plt.get_cmap("tab10")(i % 10) for i, label in enumerate(rows)}}
-    seeds = sorted({c["seed"] for c in curves})
-    styles = {seed: LINE_STYLES[i % len(LINE_STYLES)] for i, seed in enumerate(seeds)}
-    for c in curves:
-        color = colors[c["role"]] if c["role"] != "row" else colors[c["label"]]
-        label = c["label"].replace("code_env_slope_minus_", "minus ")
-        ax.plot(c["curve"]["from_timesteps"] + slope_screen.CURVE_BUCKET_STEPS / 2, c["curve"]["mean_final_x_m"],
-                color=color, ls=styles[c["seed"]], lw=2.4 if c["role"] != "row" else 1.6,
-                label=f"{label}, seed {c['seed']}")
-    ax.set_xlabel("timesteps")
-    ax.xaxis.set_major_formatter(EngFormatter(sep=""))
-    ax.set_ylabel("mean final x of training episodes [m]")
-    ax.set_title("Slope env screen: code_env_slope with one switch put back (per 100k timesteps)")
-    ax.legend(loc="upper left", fontsize=8)
+    handles: dict[str, Any] = {}
+    for ax, seed in zip(axes.flat, seeds):
+        for c in (c for c in curves if c["seed"] == seed):
+            color = colors[c["role"]] if c["role"] != "row" else colors[c["label"]]
+            label = c["label"].replace("code_env_slope_minus_", "minus ")
+            (line,) = ax.plot(c["curve"]["from_timesteps"] + slope_screen.CURVE_BUCKET_STEPS / 2,
+                              c["curve"]["mean_final_x_m"], color=color, lw=2.4 if c["role"] != "row" else 1.6)
+            handles.setdefault(label, line)
+        ax.set_title(f"seed {seed}")
+        ax.xaxis.set_major_formatter(EngFormatter(sep=""))
+        ax.grid(alpha=0.3)
+    for index in range(len(seeds), n_rows * n_cols):  # the panel above an empty slot shows the timesteps
+        axes.flat[index].set_visible(False)
+        axes.flat[index - n_cols].xaxis.set_tick_params(labelbottom=True)
+        axes.flat[index - n_cols].set_xlabel("timesteps")
+    for ax in axes[-1]:
+        ax.set_xlabel("timesteps")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("mean final x of training episodes [m]")
+    fig.suptitle("Slope env screen: code_env_slope with one switch put back (per 100k timesteps)")
+    fig.legend(list(handles.values()), list(handles), loc="lower center", ncol=min(4, len(handles)), fontsize=8,
+               bbox_to_anchor=(0.5, 0.0))
+    fig.tight_layout(rect=(0, 0.04 + 0.025 * math.ceil(len(handles) / 4), 1, 1))
     return _save(fig, path)
 
 
