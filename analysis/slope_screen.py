@@ -154,10 +154,12 @@ def _evaluation(run: Run) -> dict[str, Any]:
             "eval_trials": int(len(trials)), "eval_mean_final_x_m": float(trials["final_x_m"].mean())}
 
 
-def _row(run: Run, role: str, budget: int, window: int, restores: str, evaluated: bool) -> dict[str, Any]:
+def _row(run: Run, role: str, budget: int, window: int, restores: str, evaluated: bool,
+         replays_bundle_until: float = math.nan) -> dict[str, Any]:
     numbers = window_numbers(episodes_until(run, budget), budget, window)
     row = {"row": role, "run": run.name, "method": run.get("method.name"), "seed": run.seed, "restores": restores,
-           "budget": budget, "window_from": budget - window, **numbers, "commit": run.commit}
+           "budget": budget, "window_from": budget - window, **numbers, "commit": run.commit,
+           "replays_bundle_until": replays_bundle_until}
     return {**row, **(_evaluation(run) if evaluated else NO_EVALUATION)}
 
 
@@ -183,13 +185,12 @@ def screen_rows(loaded: Sequence[Run], window: int = WINDOW_STEPS) -> list[dict[
                 group.append(_row(run, ROLES[role], budget, window, restores, own))
         for run in members:  # a stand-in was evaluated at its own, longer budget
             own = run.get("experiment_name") == SCREEN_EXPERIMENT
-            group.append({**_row(run, row_label(run), budget, window, restored_keys(run, bundle), own),
-                          "replays_bundle_until": replayed_steps(run, bundle)})
+            group.append(_row(run, row_label(run), budget, window, restored_keys(run, bundle), own,
+                              replayed_steps(run, bundle)))
         bundle_x = group[0]["mean_final_x_m"] if bundle is not None else math.nan
         gaitlab_x = group[1 if bundle is not None else 0]["mean_final_x_m"] if gaitlab is not None else math.nan
         for row in group:
             row["kept"] = kept_share(row["mean_final_x_m"], bundle_x, gaitlab_x)
-            row.setdefault("replays_bundle_until", math.nan)
         rows += group
     return rows
 
