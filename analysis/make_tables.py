@@ -32,7 +32,8 @@ Sample efficiency (the thesis argues it but never tabulates it), per seed:
 which sit on a bound), ``terrain_gaits.py`` how it differs between platforms and ramps, and ``falls.py`` says where failed slope trials end (``--fall-margin``);
 ``training_episodes.py`` buckets each slope run's training episodes by timestep (``--episode-bucket``),
 and ``slope_screen.py`` sets each leave-one-out row of ``experiment=ablation_slope_screen`` between
-code_env_slope's run and Table 4.7's, cut to the screen's budget; their notes say how.
+code_env_slope's run and Table 4.7's, cut to the screen's budget, and writes how each run's training
+episodes ended per 250,000 timesteps (``slope_screen_history``); their notes say how.
 """
 
 from __future__ import annotations
@@ -500,6 +501,8 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
         markdown = slope_screen.seed_summary_markdown(summary)
         write(out, "slope_screen_seeds", markdown, summary)
         sections.append(markdown)
+        history = slope_screen.screen_history(loaded)  # a row per run and window: its own file, not stdout
+        write(out, "slope_screen_history", slope_screen.history_markdown(history), history)
 
     rows = training_episodes.episode_rows(loaded, episode_bucket)
     if rows:

@@ -286,6 +286,83 @@ def seed_summary_markdown(summary: Sequence[dict[str, Any]], fell_share: float =
                         markdown_table(headers, body), note])
 
 
+HISTORY_WINDOW_STEPS = 250_000
+
+
+def time_limit_steps(run: Run) -> int:
+    """Training episode length (monitor ``l``, one per action) at which the run's time limit ends an episode."""
+    physics_steps = float(run.get("env.time_limit_s")) * int(run.get("sim.frequency_hz"))
+    return int(math.ceil(round(physics_steps) / int(run.get("control.action_repeat", 1))))
+
+
+def episode_ends(episodes: pd.DataFrame, limit_steps: int) -> pd.Series:
+    """How each training episode ended: "fell", "goal" (reached 10 m), "time_limit" (lasted the
+    training time limit) or "other" (left the path sideways or backed past the start)."""
+    fell = episodes["fell"].astype(bool)
+    goal = episodes["reached_goal"].astype(bool) & ~fell
+    lasted = (episodes["l"] >= limit_steps) & ~fell & ~goal
+    ends = pd.Series("other", index=episodes.index)
+    ends[fell], ends[goal], ends[lasted] = "fell", "goal", "time_limit"
+    return ends
+
+
+def _history_rows(run: Run, label: str, budget: int, window: int) -> list[dict[str, Any]]:
+    """One row per ``window`` timesteps of ``run``'s training episodes up to ``budget``."""
+    episodes = episodes_until(run, budget).copy()
+    episodes["end"] = episode_ends(episodes, time_limit_steps(run))
+    rows = []
+    for start in range(0, budget, window):
+        part = episodes[(episodes["timesteps"] > start) & (episodes["timesteps"] <= min(start + window, budget))]
+        shares = part["end"].value_counts(normalize=True) if len(part) else pd.Series(dtype=float)
+        lasted = part[part["end"] == "time_limit"]
+        rows.append({"row": label, "run": run.name, "seed": run.seed, "from_timesteps": start,
+                     "to_timesteps": min(start + window, budget), "episodes": int(len(part)),
+                     "mean_final_x_m": float(part["x_m"].mean()) if len(part) else math.nan,
+                     "max_final_x_m": float(part["x_m"].max()) if len(part) else math.nan,
+                     **{f"{end}_share": float(shares.get(end, 0.0)) if len(part) else math.nan
+                        for end in ("fell", "time_limit", "goal", "other")},
+                     "time_limit_mean_final_x_m": float(lasted["x_m"].mean()) if len(lasted) else math.nan})
+    return rows
+
+
+def screen_history(loaded: Sequence[Run], window: int = HISTORY_WINDOW_STEPS) -> list[dict[str, Any]]:
+    """Per screen run and reference (ordered as :func:`screen_rows`), its training episodes per ``window``
+    timesteps up to the screen's budget: count, mean and farthest final x, and how they ended
+    (:func:`episode_ends`), with the mean final x of those that lasted the time limit."""
+    if window < 1:
+        raise ValueError(f"window must be a positive number of timesteps, not {window}")
+    rows: list[dict[str, Any]] = []
+    for budget, bundle, gaitlab, members in screen_groups(loaded):
+        labelled = [(ROLES[role], run) for role, run in (("bundle", bundle), ("gaitlab", gaitlab)) if run is not None]
+        for label, run in labelled + [(row_label(run), run) for run in members]:
+            rows += _history_rows(run, label, budget, window)
+    return rows
+
+
+def _percent(share: float) -> str:
+    return "—" if math.isnan(share) else f"{100 * share:.0f} %"
+
+
+def history_markdown(rows: Sequence[dict[str, Any]]) -> str:
+    """Markdown of :func:`screen_history`."""
+    headers = ["Row", "Seed", "Timesteps", "Episodes", "Mean final x [m]", "Farthest [m]", "Fell",
+               "Lasted the time limit (their mean x)", "Reached 10 m", "Other ends"]
+    body = []
+    for r in rows:
+        lasted = _percent(r["time_limit_share"])
+        if r["time_limit_share"] > 0:
+            lasted += f" ({fmt(r['time_limit_mean_final_x_m'])} m)"
+        body.append([r["row"], str(r["seed"]), f"{r['from_timesteps']:,}–{r['to_timesteps']:,}",
+                     fmt_int(r["episodes"]), fmt(r["mean_final_x_m"]), fmt(r["max_final_x_m"]),
+                     _percent(r["fell_share"]), lasted, _percent(r["goal_share"]), _percent(r["other_share"])])
+    note = ("Training episodes (train/monitor.csv) by the window of timesteps in which they ended. Lasted the time "
+            "limit: neither fell nor reached 10 m in the training episode's time limit (env.time_limit_s), with "
+            "the mean final x of those episodes (standing or shuffling in place shows as a high share near 0-1 m). "
+            "Other ends: left the path sideways or backed past the start.")
+    return "\n\n".join(["### Slope env screen: how each run's training episodes ended, window by window",
+                        markdown_table(headers, body), note])
+
+
 def screen_curves(loaded: Sequence[Run], bucket_steps: int = CURVE_BUCKET_STEPS) -> list[dict[str, Any]]:
     """Per screen run and reference: its ``role`` (bundle, gaitlab or row), ``label``, ``seed`` and
     ``curve``, the mean final x of its training episodes per ``bucket_steps`` up to the screen's
@@ -303,6 +380,7 @@ def screen_curves(loaded: Sequence[Run], bucket_steps: int = CURVE_BUCKET_STEPS)
     return curves
 
 
-__all__ = ["ESCAPE_FELL_SHARE", "SCREEN_EXPERIMENT", "WINDOW_STEPS", "escaped", "kept_share", "seed_summary",
-           "seed_summary_markdown", "row_label", "screen_curves", "screen_groups", "screen_markdown",
-           "screen_rows", "window_numbers"]
+__all__ = ["ESCAPE_FELL_SHARE", "HISTORY_WINDOW_STEPS", "SCREEN_EXPERIMENT", "WINDOW_STEPS", "episode_ends",
+           "escaped", "history_markdown", "kept_share", "seed_summary", "seed_summary_markdown", "row_label",
+           "screen_curves", "screen_groups", "screen_history", "screen_markdown", "screen_rows", "time_limit_steps",
+           "window_numbers"]

@@ -708,6 +708,42 @@ def test_a_screen_row_says_how_long_it_replays_the_bundle_s_run_of_its_seed(slop
     assert summary[late["variant"]]["replaying_seeds"] == 1 and summary["code_env_slope_minus_stand"]["replaying_seeds"] == 0
 
 
+def test_the_screen_history_says_window_by_window_how_training_episodes_ended(slope_screen_runs, tmp_path):
+    # the fixture's runs: 0.2-s episodes at 500 Hz, 4 physics steps per action: a 100-step episode lasted the limit (25)
+    row = slope_screen_runs / "ablation_slope_screen" / "code_env_slope_minus_stand" / "slope-cpg_mod" / "seed=0"
+    _edit_config(row, "env.time_limit_s", 2.0)  # 250 steps: its second episode (100 steps, 2.0 m) ended otherwise
+    history = slope_screen.screen_history(collect.load_runs([slope_screen_runs]), window=2000)
+    assert [(r["row"], r["from_timesteps"]) for r in history][::2] == [
+        ("all five switches (code_env_slope)", 0), ("none (gaitlab's slope defaults, Table 4.7)", 0),
+        ("code_env_slope_minus_stand", 0)]
+    bundle_late = history[1]  # (2000, 4000]: 4.0 m (lasted the limit) and 10.5 m (goal); 4,100 is past the budget
+    assert (bundle_late["episodes"], bundle_late["mean_final_x_m"], bundle_late["goal_share"],
+            bundle_late["time_limit_share"], bundle_late["time_limit_mean_final_x_m"]) == (2, 7.25, 0.5, 0.5, 4.0)
+    early, late = history[4:]
+    assert early["episodes"] == 0 and math.isnan(early["fell_share"])  # no episode ended in its first 2,000 steps
+    assert (late["fell_share"], late["other_share"], late["time_limit_share"]) == (0.5, 0.5, 0.0)
+    out = tmp_path / "out"
+    make_tables.main([str(slope_screen_runs), "--out", str(out)])
+    markdown = (out / "slope_screen_history.md").read_text()  # 250,000-step windows: the 4,000-step budget is one
+    assert "| all five switches (code_env_slope) | 0 | 0–4,000 | 3 | 4.90 | 10.50 | 33 % | 33 % (4.00 m) | 33 % | 0 % |" in markdown
+    assert "| code_env_slope_minus_stand | 0 | 0–4,000 | 2 | 2.50 | 3.00 | 50 % | 0 % | 0 % | 50 % |" in markdown
+    assert len(pd.read_csv(out / "slope_screen_history.csv")) == 3
+    with pytest.raises(ValueError, match="window"):
+        slope_screen.screen_history([], window=0)
+
+
+def test_the_time_limit_in_monitor_steps_follows_the_policy_rate(slope_screen_runs):
+    run = slope_screen_runs / "ablation_slope_screen" / "code_env_slope_minus_stand" / "slope-cpg_mod" / "seed=0"
+    _edit_config(run, "env.time_limit_s", 20.0)
+    _edit_config(run, "control.action_repeat", 1)
+    assert slope_screen.time_limit_steps(collect.load_runs([run])[0]) == 10_000  # 20 s at 500 Hz, one step per action
+    _edit_config(run, "control.action_repeat", 4)
+    assert slope_screen.time_limit_steps(collect.load_runs([run])[0]) == 2_500
+    episodes = pd.DataFrame({"l": [2_500, 2_500, 2_500, 900], "fell": [False, True, False, False],
+                             "reached_goal": [False, False, True, False]})
+    assert slope_screen.episode_ends(episodes, 2_500).tolist() == ["time_limit", "fell", "goal", "other"]
+
+
 def test_the_blind_bundle_s_long_run_stands_in_for_its_screen_row_cut_to_the_budget(slope_screen_runs):
     _edit_config(slope_screen_runs / "ablation_slope" / "code_env_slope" / "slope-cpg_mod" / "seed=0", "env.vision", True)
     bundle = {"experiment_name": "vision_ablation_code_env", "variant": "code_env_slope", "env.start_pose": "stand",
