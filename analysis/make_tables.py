@@ -497,12 +497,12 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
         markdown = slope_screen.screen_markdown(rows)
         write(out, "slope_screen", markdown, rows)
         sections.append(markdown)
-        summary = slope_screen.seed_summary(rows)
+        history = slope_screen.screen_history(loaded)  # a row per run and window: its own file, not stdout
+        write(out, "slope_screen_history", slope_screen.history_markdown(history), history)
+        summary = slope_screen.seed_summary(rows, history=history)
         markdown = slope_screen.seed_summary_markdown(summary)
         write(out, "slope_screen_seeds", markdown, summary)
         sections.append(markdown)
-        history = slope_screen.screen_history(loaded)  # a row per run and window: its own file, not stdout
-        write(out, "slope_screen_history", slope_screen.history_markdown(history), history)
 
     rows = training_episodes.episode_rows(loaded, episode_bucket)
     if rows:

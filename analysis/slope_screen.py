@@ -40,6 +40,10 @@ WINDOW_STEPS = 500_000
 # (Table 4.7's seed 0 fell in 95 %, code_env_slope's learning seeds 0 and 2 in 28 % and 18 %)
 ESCAPE_FELL_SHARE = 0.5
 CURVE_BUCKET_STEPS = 100_000
+# a seed "stood" when in some 250,000-step window at least this share of its training episodes lasted the
+# time limit (fixed on 2026-12-21 after seeds 0-4, before the bundle's and gaitlab's seeds 5-9 ended):
+# the bundle's non-walking seeds 3 and 4 stood still where gaitlab's defaults kept falling (at most 5 %)
+STOOD_TIME_LIMIT_SHARE = 0.1
 
 
 def _stands_for(run: Run, like: Run, budget: int) -> bool:
@@ -237,10 +241,23 @@ def _bundle_on_same_seeds(members: Sequence[dict[str, Any]], bundle: Sequence[di
     return len(shared), sum(shared)
 
 
-def seed_summary(rows: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL_SHARE) -> list[dict[str, Any]]:
+def stood(history: Sequence[dict[str, Any]], time_limit_share: float = STOOD_TIME_LIMIT_SHARE) -> dict[tuple[str, int], bool]:
+    """Per (row, seed) of :func:`screen_history`: whether some window's training episodes lasted the time
+    limit at least ``time_limit_share`` of the time (the seed learned not to fall, walking or not)."""
+    found: dict[tuple[str, int], bool] = {}
+    for r in history:
+        key = (r["row"], r["seed"])
+        found[key] = found.get(key, False) or (r["episodes"] > 0 and r["time_limit_share"] >= time_limit_share)
+    return found
+
+
+def seed_summary(rows: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL_SHARE,
+                 history: Sequence[dict[str, Any]] = ()) -> list[dict[str, Any]]:
     """Per screen row (the references first): its seeds, how many escaped the fall basin, the two-sided
     Fisher exact p of that count against the bundle's (seeds are the unit), and how often the bundle escaped
-    on the row's own seeds (the leave-one-out rows run where it did)."""
+    on the row's own seeds (the leave-one-out rows run where it did). With the runs' ``history``
+    (:func:`screen_history`) also how many seeds :func:`stood`, with that count's Fisher p."""
+    standing = stood(history)
     by_row: dict[str, list[dict[str, Any]]] = {}
     for row in rows:
         by_row.setdefault(row["row"], []).append(row)
@@ -262,6 +279,11 @@ def seed_summary(rows: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL
                         "fisher_p_vs_bundle": p, "shared_seeds": shared,
                         "bundle_escaped_on_shared": bundle_escaped_on_shared,
                         "replaying_seeds": sum(r["replays_bundle_until"] > 0 for r in members)})
+        if standing:
+            stood_count = sum(standing.get((label, r["seed"]), False) for r in members)
+            bundle_stood = sum(standing.get((r["row"], r["seed"]), False) for r in bundle)
+            summary[-1].update({"stood": stood_count, "stood_fisher_p_vs_bundle": seeds_fisher_p(
+                stood_count, len(members), bundle_stood, len(bundle)) if compared else math.nan})
     return summary
 
 
@@ -273,6 +295,12 @@ def seed_summary_markdown(summary: Sequence[dict[str, Any]], fell_share: float =
              "—" if math.isnan(r["fisher_p_vs_bundle"]) else fmt(r["fisher_p_vs_bundle"], 2),
              f"{r['bundle_escaped_on_shared']}/{r['shared_seeds']}" if r["shared_seeds"] else "—",
              str(r["replaying_seeds"]) if r["shared_seeds"] else "—"] for r in summary]
+    with_stood = bool(summary) and "stood" in summary[0]
+    if with_stood:
+        headers += ["Stood", "Fisher p (stood)"]
+        for cells, r in zip(body, summary):
+            cells += [f"{r['stood']}/{r['n_seeds']}", "—" if math.isnan(r["stood_fisher_p_vs_bundle"])
+                      else fmt(r["stood_fisher_p_vs_bundle"], 2)]
     note = (f"A seed escaped when fewer than {100 * fell_share:.0f} % of the training episodes of its window fell "
             f"(the per-seed table above). Fisher p: two-sided exact test of the escaped counts against all the "
             f"bundle's seeds, seeds as the unit. Bundle on the same seeds: its escapes on this row's seeds. The "
@@ -282,6 +310,11 @@ def seed_summary_markdown(summary: Sequence[dict[str, Any]], fell_share: float =
             f"for the bundle's escape; a switch that acts later (the time limit) replays the bundle's run until it "
             f"first acts (seeds that began as the bundle's run: the per-seed table's last column is above 0), and "
             f"such a seed counts toward the basin question only if it diverged before the bundle escaped.")
+    if with_stood:
+        note += (f" Stood: the seeds that in some {HISTORY_WINDOW_STEPS:,}-step window had at least "
+                 f"{100 * STOOD_TIME_LIMIT_SHARE:.0f} % of their training episodes last the time limit "
+                 f"(slope_screen_history), walking or standing still: a criterion fixed after seeds 0-4, "
+                 f"so only the seeds run after it (5 on) test it.")
     return "\n\n".join(["### Slope env screen over seeds: how often each row escapes the fall basin",
                         markdown_table(headers, body), note])
 
@@ -380,7 +413,7 @@ def screen_curves(loaded: Sequence[Run], bucket_steps: int = CURVE_BUCKET_STEPS)
     return curves
 
 
-__all__ = ["ESCAPE_FELL_SHARE", "HISTORY_WINDOW_STEPS", "SCREEN_EXPERIMENT", "WINDOW_STEPS", "episode_ends",
-           "escaped", "history_markdown", "kept_share", "seed_summary", "seed_summary_markdown", "row_label",
-           "screen_curves", "screen_groups", "screen_history", "screen_markdown", "screen_rows", "time_limit_steps",
-           "window_numbers"]
+__all__ = ["ESCAPE_FELL_SHARE", "HISTORY_WINDOW_STEPS", "SCREEN_EXPERIMENT", "STOOD_TIME_LIMIT_SHARE",
+           "WINDOW_STEPS", "episode_ends", "escaped", "history_markdown", "kept_share", "row_label",
+           "screen_curves", "screen_groups", "screen_history", "screen_markdown", "screen_rows", "seed_summary",
+           "seed_summary_markdown", "stood", "time_limit_steps", "window_numbers"]

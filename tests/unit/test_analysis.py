@@ -730,6 +730,17 @@ def test_the_screen_history_says_window_by_window_how_training_episodes_ended(sl
     assert len(pd.read_csv(out / "slope_screen_history.csv")) == 3
     with pytest.raises(ValueError, match="window"):
         slope_screen.screen_history([], window=0)
+    # stood: some window with >= 10 % of its episodes lasting the limit (the bundle's 50 %, Table 4.7's 1.0-m one)
+    standing = slope_screen.stood(history)
+    assert standing == {("all five switches (code_env_slope)", 0): True, ("code_env_slope_minus_stand", 0): False,
+                        ("none (gaitlab's slope defaults, Table 4.7)", 0): True}
+    assert not any(slope_screen.stood(history, time_limit_share=0.6).values())
+    rows = slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000)
+    summary = {r["row"]: r for r in slope_screen.seed_summary(rows, history=history)}
+    assert (summary["code_env_slope_minus_stand"]["stood"], summary["all five switches (code_env_slope)"]["stood"]) == (0, 1)
+    assert summary["code_env_slope_minus_stand"]["stood_fisher_p_vs_bundle"] == pytest.approx(1.0)  # 0/1 against 1/1
+    assert "| Stood | Fisher p (stood) |" in slope_screen.seed_summary_markdown(list(summary.values()))
+    assert "Stood" not in slope_screen.seed_summary_markdown(slope_screen.seed_summary(rows))  # no history given
 
 
 def test_the_time_limit_in_monitor_steps_follows_the_policy_rate(slope_screen_runs):
