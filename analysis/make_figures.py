@@ -460,31 +460,31 @@ FIGURES: dict[str, FigureFn] = {
     "fig_ablation": lambda d, p: ablation_curves(d.loaded, p),
     "fig_algorithms": lambda d, p: algorithm_curves(d.trained, p),
     "fig_slope_screen": lambda d, p: slope_screen_curves(d.loaded, p),
+    "fig_slope_screen_standing": lambda d, p: slope_screen_standing(d.loaded, p),
 }
 
 
-def slope_screen_curves(loaded: Sequence[Run], path: Path) -> Path:
-    """How far down the slope path the training episodes got, per row of the slope env screen:
-    mean final x per 100k timesteps, beside the two references cut to the screen's budget."""
-    curves = slope_screen.screen_curves(loaded)
-    if not curves:
-        raise Skip("no finished slope screen runs; produce them with: "
-                   "python -m gaitlab --multirun experiment=ablation_slope_screen seed=0")
-    seeds = sorted({c["seed"] for c in curves})
+def _screen_seed_panels(lines: Sequence[dict[str, Any]], y_label: str, title: str, path: Path,
+                        threshold: Optional[float] = None) -> Path:
+    """One panel per seed of the slope env screen, one line per run (``role``, ``label``, ``seed``, ``x``,
+    ``y``): the two references thick (bundle black, gaitlab's defaults grey), the rows coloured by label;
+    ``threshold`` a dotted horizontal line."""
+    seeds = sorted({line["seed"] for line in lines})
     n_cols = min(3, len(seeds))
     n_rows = math.ceil(len(seeds) / n_cols)
     fig, axes = plt.subplots(n_rows, n_cols, figsize=(5.2 * n_cols, 3.9 * n_rows), sharex=True, sharey=True,
                              squeeze=False)
-    rows = sorted({c["label"] for c in curves if c["role"] == "row"})
+    rows = sorted({line["label"] for line in lines if line["role"] == "row"})
     colors = {"bundle": "black", "gaitlab": "0.5", **{label: plt.get_cmap("tab10")(i % 10) for i, label in enumerate(rows)}}
     handles: dict[str, Any] = {}
     for ax, seed in zip(axes.flat, seeds):
-        for c in (c for c in curves if c["seed"] == seed):
-            color = colors[c["role"]] if c["role"] != "row" else colors[c["label"]]
-            label = c["label"].replace("code_env_slope_minus_", "minus ")
-            (line,) = ax.plot(c["curve"]["from_timesteps"] + slope_screen.CURVE_BUCKET_STEPS / 2,
-                              c["curve"]["mean_final_x_m"], color=color, lw=2.4 if c["role"] != "row" else 1.6)
-            handles.setdefault(label, line)
+        for line in (line for line in lines if line["seed"] == seed):
+            color = colors[line["role"]] if line["role"] != "row" else colors[line["label"]]
+            label = line["label"].replace("code_env_slope_minus_", "minus ")
+            (drawn,) = ax.plot(line["x"], line["y"], color=color, lw=2.4 if line["role"] != "row" else 1.6)
+            handles.setdefault(label, drawn)
+        if threshold is not None:
+            ax.axhline(threshold, color="0.3", ls=":", lw=1)
         ax.set_title(f"seed {seed}")
         ax.xaxis.set_major_formatter(EngFormatter(sep=""))
         ax.grid(alpha=0.3)
@@ -495,12 +495,46 @@ def slope_screen_curves(loaded: Sequence[Run], path: Path) -> Path:
     for ax in axes[-1]:
         ax.set_xlabel("timesteps")
     for ax in axes[:, 0]:
-        ax.set_ylabel("mean final x of training episodes [m]")
-    fig.suptitle("Slope env screen: code_env_slope with one switch put back (per 100k timesteps)")
+        ax.set_ylabel(y_label)
+    fig.suptitle(title)
     fig.legend(list(handles.values()), list(handles), loc="lower center", ncol=min(4, len(handles)), fontsize=8,
                bbox_to_anchor=(0.5, 0.0))
     fig.tight_layout(rect=(0, 0.04 + 0.025 * math.ceil(len(handles) / 4), 1, 1))
     return _save(fig, path)
+
+
+NO_SCREEN_RUNS = ("no finished slope screen runs; produce them with: "
+                  "python -m gaitlab --multirun experiment=ablation_slope_screen seed=0")
+
+
+def slope_screen_curves(loaded: Sequence[Run], path: Path) -> Path:
+    """How far down the slope path the training episodes got, per row of the slope env screen:
+    mean final x per 100k timesteps, beside the two references cut to the screen's budget."""
+    curves = slope_screen.screen_curves(loaded)
+    if not curves:
+        raise Skip(NO_SCREEN_RUNS)
+    lines = [{**c, "x": c["curve"]["from_timesteps"] + slope_screen.CURVE_BUCKET_STEPS / 2,
+              "y": c["curve"]["mean_final_x_m"]} for c in curves]
+    return _screen_seed_panels(lines, "mean final x of training episodes [m]",
+                               "Slope env screen: code_env_slope with one switch put back (per 100k timesteps)", path)
+
+
+def slope_screen_standing(loaded: Sequence[Run], path: Path) -> Path:
+    """How often each screen run's training episodes lasted the time limit (stood or walked instead of
+    falling), per 250k timesteps, with the 'stood' threshold of ``slope_screen_seeds``."""
+    history = pd.DataFrame(slope_screen.screen_history(loaded))
+    if history.empty:
+        raise Skip(NO_SCREEN_RUNS)
+    roles = {label: role for role, label in slope_screen.ROLES.items()}
+    lines = [{"role": roles.get(label, "row"), "label": label, "seed": seed,
+              "x": (part["from_timesteps"] + part["to_timesteps"]) / 2, "y": 100 * part["time_limit_share"]}
+             for (label, seed, _), part in history.groupby(["row", "seed", "run"], sort=False)]
+    path = _screen_seed_panels(lines, "episodes lasting the time limit [%]",
+                               "Slope env screen: training episodes that did not fall before the time limit "
+                               f"(per {slope_screen.HISTORY_WINDOW_STEPS // 1000}k timesteps; "
+                               f"dotted: 'stood' from {100 * slope_screen.STOOD_TIME_LIMIT_SHARE:.0f} %)", path,
+                               threshold=100 * slope_screen.STOOD_TIME_LIMIT_SHARE)
+    return path
 
 
 def ablation_curves(loaded: Sequence[Run], path: Path) -> Path:

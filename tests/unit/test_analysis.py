@@ -58,6 +58,7 @@ def test_every_figure_is_drawn_from_the_fixture(tmp_path):
     assert set(made) == set(make_figures.FIGURES)
     assert made.pop("fig_algorithms") is None  # the fixture is PPO only (drawn from ppo_and_sac below)
     assert made.pop("fig_slope_screen") is None  # no screen runs in the fixture (drawn from slope_screen_runs below)
+    assert made.pop("fig_slope_screen_standing") is None
     missing = [name for name, path in made.items() if path is None]
     assert not missing, f"figures skipped on the fixture: {missing}"
     for name, path in made.items():
@@ -682,8 +683,8 @@ def test_slope_screen_is_a_table_and_a_figure_and_a_missing_gap_gives_no_kept_sh
     out = tmp_path / "out"
     make_tables.main([str(slope_screen_runs), "--out", str(out)])
     assert list(pd.read_csv(out / "slope_screen.csv")["row"])[-1] == "code_env_slope_minus_stand"
-    made = make_figures.make_figures([slope_screen_runs], out, only=["fig_slope_screen"])
-    assert made["fig_slope_screen"].stat().st_size > 5000
+    made = make_figures.make_figures([slope_screen_runs], out, only=["fig_slope_screen", "fig_slope_screen_standing"])
+    assert made["fig_slope_screen"].stat().st_size > 5000 and made["fig_slope_screen_standing"].stat().st_size > 5000
     curves = {c["role"]: c for c in slope_screen.screen_curves(collect.load_runs([slope_screen_runs]), bucket_steps=2000)}
     assert curves["bundle"]["curve"]["mean_final_x_m"].tolist() == [0.2, 7.25]  # 4,100 is past the budget
     assert curves["gaitlab"]["curve"]["from_timesteps"].tolist() == [0, 2000]
