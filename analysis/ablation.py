@@ -110,6 +110,16 @@ def seeds_fisher_p(reached: int, seeds: int, reference_reached: int, reference_s
     return float(stats.fisher_exact(table, alternative="two-sided").pvalue)
 
 
+def seeds_rank_p(values: Sequence[float], reference_values: Sequence[float]) -> float:
+    """Two-sided exact Mann-Whitney U p that two variants' per-seed values (one number per seed) come from
+    one distribution; NaN when either side has no finite value."""
+    mine = [v for v in values if math.isfinite(v)]
+    theirs = [v for v in reference_values if math.isfinite(v)]
+    if not mine or not theirs:
+        return math.nan
+    return float(stats.mannwhitneyu(mine, theirs, alternative="two-sided", method="exact").pvalue)
+
+
 def _crossings(group: AblationGroup, reward_threshold: float) -> list[Optional[int]]:
     """Per seed, the first timestep whose ep_rew_mean reaches the threshold (None: never)."""
     return [collect.first_reward_crossing(run, reward_threshold) for run in group.runs]

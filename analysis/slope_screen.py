@@ -20,7 +20,7 @@ from typing import Any, Optional, Sequence
 import pandas as pd
 
 from analysis import collect
-from analysis.ablation import seeds_fisher_p
+from analysis.ablation import seeds_fisher_p, seeds_rank_p
 from analysis.collect import Run
 from analysis.formatting import fmt, fmt_int, markdown_table
 from analysis.training_episodes import slope_training_runs
@@ -276,7 +276,9 @@ def seed_summary(rows: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL
                         "escaped_seeds": ", ".join(str(r["seed"]) for r in members if escaped(r, fell_share)),
                         "escaped": count, "n_seeds": len(members),
                         "mean_final_x_m": float(pd.Series([r["mean_final_x_m"] for r in members]).mean()),
-                        "fisher_p_vs_bundle": p, "shared_seeds": shared,
+                        "fisher_p_vs_bundle": p, "rank_p_vs_bundle": seeds_rank_p(
+                            [r["mean_final_x_m"] for r in members], [r["mean_final_x_m"] for r in bundle])
+                        if compared else math.nan, "shared_seeds": shared,
                         "bundle_escaped_on_shared": bundle_escaped_on_shared,
                         "replaying_seeds": sum(r["replays_bundle_until"] > 0 for r in members)})
         if standing:
@@ -290,9 +292,11 @@ def seed_summary(rows: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL
 def seed_summary_markdown(summary: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL_SHARE) -> str:
     """Markdown of :func:`seed_summary`."""
     headers = ["Row", "Seeds", "Escaped the fall basin", "Seeds escaped", "Mean final x over seeds [m]",
-               "Fisher p vs the bundle", "Bundle on the same seeds", "Seeds that began as the bundle's run"]
+               "Fisher p vs the bundle", "Rank p (mean final x) vs the bundle", "Bundle on the same seeds",
+               "Seeds that began as the bundle's run"]
     body = [[r["row"], r["seeds"], f"{r['escaped']}/{r['n_seeds']}", r["escaped_seeds"] or "—", fmt(r["mean_final_x_m"]),
              "—" if math.isnan(r["fisher_p_vs_bundle"]) else fmt(r["fisher_p_vs_bundle"], 2),
+             "—" if math.isnan(r["rank_p_vs_bundle"]) else fmt(r["rank_p_vs_bundle"], 2),
              f"{r['bundle_escaped_on_shared']}/{r['shared_seeds']}" if r["shared_seeds"] else "—",
              str(r["replaying_seeds"]) if r["shared_seeds"] else "—"] for r in summary]
     with_stood = bool(summary) and "stood" in summary[0]
@@ -303,7 +307,9 @@ def seed_summary_markdown(summary: Sequence[dict[str, Any]], fell_share: float =
                       else fmt(r["stood_fisher_p_vs_bundle"], 2)]
     note = (f"A seed escaped when fewer than {100 * fell_share:.0f} % of the training episodes of its window fell "
             f"(the per-seed table above). Fisher p: two-sided exact test of the escaped counts against all the "
-            f"bundle's seeds, seeds as the unit. Bundle on the same seeds: its escapes on this row's seeds. The "
+            f"bundle's seeds, seeds as the unit. Rank p: two-sided exact Mann-Whitney U test of the seeds' mean "
+            f"final x in the window (the measure 'kept' places) against the bundle's seeds'. Bundle on the same "
+            f"seeds: its escapes on this row's seeds. The "
             f"leave-one-out rows were run on seeds where the bundle escaped, so a same-seed comparison is not a test: "
             f"a switch that acts from the first step (start pose, observation, physics, terrain) makes the run a "
             f"fresh draw that escapes at the bundle's rate even if the switch does nothing, and the seeds were chosen "

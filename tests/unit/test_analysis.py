@@ -586,6 +586,10 @@ def test_seed_level_fisher_p_matches_the_hypergeometric_tail():
     # 2 of 3 against 0 of 5: P(X = 2) = C(3, 2) C(5, 0) / C(8, 2) = 3/28; X = 0, 1 are likelier
     assert ablation.seeds_fisher_p(2, 3, 0, 5) == pytest.approx(3 / 28)
     assert ablation.seeds_fisher_p(1, 1, 2, 2) == pytest.approx(1.0)
+    # ranks: 3 seeds all above 2 others is 1 of the C(5, 2) = 10 orderings, 2 of 10 two-sided
+    assert ablation.seeds_rank_p([3.0, 4.0, 5.0], [1.0, 2.0]) == pytest.approx(0.2)
+    assert ablation.seeds_rank_p([math.nan, 3.0], [1.0]) == pytest.approx(1.0)  # a seed without episodes is left out
+    assert math.isnan(ablation.seeds_rank_p([math.nan], [1.0]))
     rows = pd.read_csv(EXPECTED / "ablation_cpg.csv")
     assert rows.loc[rows["variant"] == "default", "reward_seeds_fisher_p_vs_default"].isna().all()
     assert (rows.loc[rows["variant"] == "mapping_affine", "reward_seeds_fisher_p_vs_default"] == 1.0).all()
@@ -741,6 +745,8 @@ def test_the_screen_history_says_window_by_window_how_training_episodes_ended(sl
     assert (summary["code_env_slope_minus_stand"]["stood"], summary["all five switches (code_env_slope)"]["stood"]) == (0, 1)
     assert summary["code_env_slope_minus_stand"]["stood_fisher_p_vs_bundle"] == pytest.approx(1.0)  # 0/1 against 1/1
     assert "| Stood | Fisher p (stood) |" in slope_screen.seed_summary_markdown(list(summary.values()))
+    assert summary["code_env_slope_minus_stand"]["rank_p_vs_bundle"] == pytest.approx(1.0)  # one seed against one
+    assert math.isnan(summary["all five switches (code_env_slope)"]["rank_p_vs_bundle"])
     assert "Stood" not in slope_screen.seed_summary_markdown(slope_screen.seed_summary(rows))  # no history given
 
 
@@ -895,7 +901,9 @@ def test_the_screen_counts_per_row_the_seeds_that_left_the_fall_basin_and_tests_
     assert list(summary) == ["all five switches (code_env_slope)", "none (gaitlab's slope defaults, Table 4.7)",
                              "code_env_slope_minus_stand"]
     markdown = slope_screen.seed_summary_markdown(list(summary.values()))
-    assert "| code_env_slope_minus_stand | 0, 1 | 0/2 | — | 2.00 | 0.33 | 2/2 | 0 |" in markdown
+    # ranks: both of its seeds (2.5, 1.5 m) below both of the bundle's (7.25, 6.0 m): 2 of C(4, 2) = 6 orderings
+    assert minus_stand["rank_p_vs_bundle"] == pytest.approx(1 / 3)
+    assert "| code_env_slope_minus_stand | 0, 1 | 0/2 | — | 2.00 | 0.33 | 0.33 | 2/2 | 0 |" in markdown
     assert "| all five switches (code_env_slope) | 0, 1 | 2/2 | 0, 1 | 6.62 | — | — | — |" in markdown
     make_tables.main([str(slope_screen_runs), "--out", str(tmp_path / "out")])
     written = pd.read_csv(tmp_path / "out" / "slope_screen_seeds.csv").set_index("row")
