@@ -59,6 +59,14 @@
             code_env_slope_minus_time_limit_terminal, code_env_slope_minus_segments_2_3]
   seed: [0, 2]
 - issue: 11
+  title: slope screen, the four leave-one-out rows that act from the first step on two more seeds (a rank test of 2 seeds against the bundle's 7 cannot reach p < 0.05; 4 can)
+  experiment: ablation_slope_screen
+  env: slope
+  method: cpg_mod
+  variant: [code_env_slope_minus_stand, code_env_slope_minus_rates_world, code_env_slope_minus_abduction_free,
+            code_env_slope_minus_segments_2_3]
+  seed: [1, 3]
+- issue: 11
   title: slope screen, the bundle blind (env.vision=false; seed 0 is the vision ablation's run cut to 1.5e6 steps)
   experiment: ablation_slope_screen
   env: slope
