@@ -28,6 +28,13 @@ def fmt_ci(value: float, low: float, high: float, n: int, digits: int = 2, of: O
     return text if n >= 2 else text + " (1 seed)"
 
 
+def fmt_p(value: float) -> str:
+    """A p-value: two decimals, one significant digit below 0.01 (so a small p does not read 0.00); — for NaN."""
+    if not math.isfinite(value):
+        return "—"
+    return f"{value:.2f}" if value >= 0.01 else f"{value:.1g}"
+
+
 def fmt_int(value: Optional[float]) -> str:
     """A whole number with thousands separators, or N/A."""
     return "N/A" if value is None or not math.isfinite(value) else f"{int(round(value)):,}"

@@ -22,7 +22,7 @@ import pandas as pd
 from analysis import collect
 from analysis.ablation import seeds_fisher_p, seeds_rank_p
 from analysis.collect import Run
-from analysis.formatting import fmt, fmt_int, markdown_table
+from analysis.formatting import fmt, fmt_int, fmt_p, markdown_table
 from analysis.training_episodes import slope_training_runs
 from gaitlab import runs
 
@@ -295,16 +295,14 @@ def seed_summary_markdown(summary: Sequence[dict[str, Any]], fell_share: float =
                "Fisher p vs the bundle", "Rank p (mean final x) vs the bundle", "Bundle on the same seeds",
                "Seeds that began as the bundle's run"]
     body = [[r["row"], r["seeds"], f"{r['escaped']}/{r['n_seeds']}", r["escaped_seeds"] or "—", fmt(r["mean_final_x_m"]),
-             "—" if math.isnan(r["fisher_p_vs_bundle"]) else fmt(r["fisher_p_vs_bundle"], 2),
-             "—" if math.isnan(r["rank_p_vs_bundle"]) else fmt(r["rank_p_vs_bundle"], 2),
+             fmt_p(r["fisher_p_vs_bundle"]), fmt_p(r["rank_p_vs_bundle"]),
              f"{r['bundle_escaped_on_shared']}/{r['shared_seeds']}" if r["shared_seeds"] else "—",
              str(r["replaying_seeds"]) if r["shared_seeds"] else "—"] for r in summary]
     with_stood = bool(summary) and "stood" in summary[0]
     if with_stood:
         headers += ["Stood", "Fisher p (stood)"]
         for cells, r in zip(body, summary):
-            cells += [f"{r['stood']}/{r['n_seeds']}", "—" if math.isnan(r["stood_fisher_p_vs_bundle"])
-                      else fmt(r["stood_fisher_p_vs_bundle"], 2)]
+            cells += [f"{r['stood']}/{r['n_seeds']}", fmt_p(r["stood_fisher_p_vs_bundle"])]
     note = (f"A seed escaped when fewer than {100 * fell_share:.0f} % of the training episodes of its window fell "
             f"(the per-seed table above). Fisher p: two-sided exact test of the escaped counts against all the "
             f"bundle's seeds, seeds as the unit. Rank p: two-sided exact Mann-Whitney U test of the seeds' mean "

@@ -19,8 +19,8 @@ import pandas as pd
 import pytest
 import yaml
 
-from analysis import (ablation, algorithms, collect, falls, gaits, make_figures, make_tables, pairs, robustness,
-                      slope_screen, training_episodes)
+from analysis import (ablation, algorithms, collect, falls, formatting, gaits, make_figures, make_tables, pairs,
+                      robustness, slope_screen, training_episodes)
 
 REPO = Path(__file__).resolve().parents[2]
 FIXTURE = REPO / "tests" / "fixtures" / "analysis"
@@ -590,6 +590,7 @@ def test_seed_level_fisher_p_matches_the_hypergeometric_tail():
     assert ablation.seeds_rank_p([3.0, 4.0, 5.0], [1.0, 2.0]) == pytest.approx(0.2)
     assert ablation.seeds_rank_p([math.nan, 3.0], [1.0]) == pytest.approx(1.0)  # a seed without episodes is left out
     assert math.isnan(ablation.seeds_rank_p([math.nan], [1.0]))
+    assert [formatting.fmt_p(v) for v in (0.4545, 0.01, 0.004079, math.nan)] == ["0.45", "0.01", "0.004", "—"]
     rows = pd.read_csv(EXPECTED / "ablation_cpg.csv")
     assert rows.loc[rows["variant"] == "default", "reward_seeds_fisher_p_vs_default"].isna().all()
     assert (rows.loc[rows["variant"] == "mapping_affine", "reward_seeds_fisher_p_vs_default"] == 1.0).all()
