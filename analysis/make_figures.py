@@ -525,16 +525,14 @@ def slope_screen_standing(loaded: Sequence[Run], path: Path) -> Path:
     history = pd.DataFrame(slope_screen.screen_history(loaded))
     if history.empty:
         raise Skip(NO_SCREEN_RUNS)
-    roles = {label: role for role, label in slope_screen.ROLES.items()}
-    lines = [{"role": roles.get(label, "row"), "label": label, "seed": seed,
+    lines = [{"role": role, "label": label, "seed": seed,
               "x": (part["from_timesteps"] + part["to_timesteps"]) / 2, "y": 100 * part["time_limit_share"]}
-             for (label, seed, _), part in history.groupby(["row", "seed", "run"], sort=False)]
-    path = _screen_seed_panels(lines, "episodes lasting the time limit [%]",
+             for (role, label, seed, _), part in history.groupby(["role", "row", "seed", "run"], sort=False)]
+    return _screen_seed_panels(lines, "episodes lasting the time limit [%]",
                                "Slope env screen: training episodes that did not fall before the time limit "
                                f"(per {slope_screen.HISTORY_WINDOW_STEPS // 1000}k timesteps; "
                                f"dotted: 'stood' from {100 * slope_screen.STOOD_TIME_LIMIT_SHARE:.0f} %)", path,
                                threshold=100 * slope_screen.STOOD_TIME_LIMIT_SHARE)
-    return path
 
 
 def ablation_curves(loaded: Sequence[Run], path: Path) -> Path:

@@ -343,37 +343,35 @@ def episode_ends(episodes: pd.DataFrame, limit_steps: int) -> pd.Series:
     return ends
 
 
-def _history_rows(run: Run, label: str, budget: int, window: int) -> list[dict[str, Any]]:
-    """One row per ``window`` timesteps of ``run``'s training episodes up to ``budget``."""
+def _history_rows(run: Run, role: str, label: str, budget: int, window: int) -> list[dict[str, Any]]:
+    """One row per ``window`` timesteps of ``run``'s training episodes up to ``budget``: :func:`window_numbers`'
+    count and final x, and the shares of :func:`episode_ends`."""
     episodes = episodes_until(run, budget).copy()
     episodes["end"] = episode_ends(episodes, time_limit_steps(run))
     rows = []
     for start in range(0, budget, window):
-        part = episodes[(episodes["timesteps"] > start) & (episodes["timesteps"] <= min(start + window, budget))]
-        shares = part["end"].value_counts(normalize=True) if len(part) else pd.Series(dtype=float)
-        lasted = part[part["end"] == "time_limit"]
-        rows.append({"row": label, "run": run.name, "seed": run.seed, "from_timesteps": start,
-                     "to_timesteps": min(start + window, budget), "episodes": int(len(part)),
-                     "mean_final_x_m": float(part["x_m"].mean()) if len(part) else math.nan,
-                     "max_final_x_m": float(part["x_m"].max()) if len(part) else math.nan,
-                     **{f"{end}_share": float(shares.get(end, 0.0)) if len(part) else math.nan
-                        for end in ("fell", "time_limit", "goal", "other")},
-                     "time_limit_mean_final_x_m": float(lasted["x_m"].mean()) if len(lasted) else math.nan})
+        end = min(start + window, budget)
+        part = episodes[(episodes["timesteps"] > start) & (episodes["timesteps"] <= end)]
+        numbers = window_numbers(part, end, end - start)
+        shares = part["end"].value_counts(normalize=True)
+        lasted = part.loc[part["end"] == "time_limit", "x_m"]
+        rows.append({"role": role, "row": label, "run": run.name, "seed": run.seed, "from_timesteps": start,
+                     "to_timesteps": end, "episodes": numbers["episodes"],
+                     "mean_final_x_m": numbers["mean_final_x_m"], "max_final_x_m": numbers["max_final_x_m"],
+                     **{f"{kind}_share": float(shares.get(kind, 0.0)) if len(part) else math.nan
+                        for kind in ("fell", "time_limit", "goal", "other")},
+                     "time_limit_mean_final_x_m": float(lasted.mean()) if len(lasted) else math.nan})
     return rows
 
 
 def screen_history(loaded: Sequence[Run], window: int = HISTORY_WINDOW_STEPS) -> list[dict[str, Any]]:
-    """Per screen run and reference (ordered as :func:`screen_rows`), its training episodes per ``window``
+    """Per screen run and reference (:func:`screen_runs`), its training episodes per ``window``
     timesteps up to the screen's budget: count, mean and farthest final x, and how they ended
     (:func:`episode_ends`), with the mean final x of those that lasted the time limit."""
     if window < 1:
         raise ValueError(f"window must be a positive number of timesteps, not {window}")
-    rows: list[dict[str, Any]] = []
-    for budget, bundle, gaitlab, members in screen_groups(loaded):
-        labelled = [(ROLES[role], run) for role, run in (("bundle", bundle), ("gaitlab", gaitlab)) if run is not None]
-        for label, run in labelled + [(row_label(run), run) for run in members]:
-            rows += _history_rows(run, label, budget, window)
-    return rows
+    return [row for budget, role, label, run in screen_runs(loaded)
+            for row in _history_rows(run, role, label, budget, window)]
 
 
 def _percent(share: float) -> str:
@@ -400,24 +398,32 @@ def history_markdown(rows: Sequence[dict[str, Any]]) -> str:
                         markdown_table(headers, body), note])
 
 
+def screen_runs(loaded: Sequence[Run]) -> list[tuple[int, str, str, Run]]:
+    """Every run of the screen with its references, per seed: (budget, role — bundle, gaitlab or row —,
+    label, run), the references first."""
+    found = []
+    for budget, bundle, gaitlab, members in screen_groups(loaded):
+        found += [(budget, role, ROLES[role], run) for role, run in (("bundle", bundle), ("gaitlab", gaitlab))
+                  if run is not None]
+        found += [(budget, "row", row_label(run), run) for run in members]
+    return found
+
+
 def screen_curves(loaded: Sequence[Run], bucket_steps: int = CURVE_BUCKET_STEPS) -> list[dict[str, Any]]:
     """Per screen run and reference: its ``role`` (bundle, gaitlab or row), ``label``, ``seed`` and
     ``curve``, the mean final x of its training episodes per ``bucket_steps`` up to the screen's
     budget (columns from_timesteps, mean_final_x_m)."""
     curves = []
-    for budget, bundle, gaitlab, members in screen_groups(loaded):
-        labelled = [(role, run) for role, run in (("bundle", bundle), ("gaitlab", gaitlab)) if run is not None]
-        for role, run in labelled + [("row", run) for run in members]:
-            episodes = episodes_until(run, budget).copy()
-            episodes["from_timesteps"] = (episodes["timesteps"] // bucket_steps) * bucket_steps
-            curve = (episodes.groupby("from_timesteps", as_index=False)["x_m"].mean()
-                     .rename(columns={"x_m": "mean_final_x_m"}))
-            label = ROLES.get(role, row_label(run))
-            curves.append({"role": role, "label": label, "seed": run.seed, "run": run.name, "curve": curve})
+    for budget, role, label, run in screen_runs(loaded):
+        episodes = episodes_until(run, budget).copy()
+        episodes["from_timesteps"] = (episodes["timesteps"] // bucket_steps) * bucket_steps
+        curve = (episodes.groupby("from_timesteps", as_index=False)["x_m"].mean()
+                 .rename(columns={"x_m": "mean_final_x_m"}))
+        curves.append({"role": role, "label": label, "seed": run.seed, "run": run.name, "curve": curve})
     return curves
 
 
 __all__ = ["ESCAPE_FELL_SHARE", "HISTORY_WINDOW_STEPS", "SCREEN_EXPERIMENT", "STOOD_TIME_LIMIT_SHARE",
            "WINDOW_STEPS", "episode_ends", "escaped", "history_markdown", "kept_share", "row_label",
-           "screen_curves", "screen_groups", "screen_history", "screen_markdown", "screen_rows", "seed_summary",
-           "seed_summary_markdown", "stood", "time_limit_steps", "window_numbers"]
+           "screen_curves", "screen_groups", "screen_history", "screen_markdown", "screen_rows", "screen_runs",
+           "seed_summary", "seed_summary_markdown", "stood", "time_limit_steps", "window_numbers"]
