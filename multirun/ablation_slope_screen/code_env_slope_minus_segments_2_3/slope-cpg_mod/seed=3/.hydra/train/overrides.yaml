@@ -1,0 +1,5 @@
+- seed=3
+- ablation=code_env_slope_minus_segments_2_3
+- experiment=ablation_slope_screen
+- train.update_threads=1
+- train.progress_bar=False
