@@ -37,18 +37,25 @@
   method: [cpg, cpg_mod]
   seed: [0, 1, 2]
 - issue: 11
-  title: slope screen, gaitlab's slope defaults (the brief's "which difference matters"; 1.5e6 steps)
+  title: slope screen, ablation=default (gaitlab's slope env, but env=slope's Table 4.4 PPO values, not the bundle's Table 4.6; run before this was seen)
   experiment: ablation_slope_screen
   env: slope
   method: cpg_mod
   variant: default
-  seed: [1, 2, 3]
+  seed: [1, 2, 3, 4, 5, 6]
 - issue: 11
-  title: slope screen, the bundle and gaitlab's defaults to ten seeds (0/10 against 5/10 gives Fisher p = 0.03)
+  title: slope screen, gaitlab's reference with the bundle's PPO values (ablation=gaitlab_env_slope, Table 4.7's setup; seed 0 is Table 4.7's run)
   experiment: ablation_slope_screen
   env: slope
   method: cpg_mod
-  variant: [code_env_slope, default]
+  variant: gaitlab_env_slope
+  seed: [1, 2, 3, 4, 5, 6, 7]
+- issue: 11
+  title: slope screen, the bundle to ten seeds
+  experiment: ablation_slope_screen
+  env: slope
+  method: cpg_mod
+  variant: code_env_slope
   seed: [4, 5, 6, 7, 8, 9]
 - issue: 11
   title: slope screen, leave-one-out rows on the seeds where the bundle learned (1.5e6 steps)

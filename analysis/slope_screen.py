@@ -30,7 +30,11 @@ SCREEN_EXPERIMENT = "ablation_slope_screen"
 # (experiment_name, variant) of the references, the full-length sweep's run first: all five switches,
 # and none of them (gaitlab's slope defaults); a seed without a long run has them as screen rows
 BUNDLE = (("ablation_slope", "code_env_slope"), (SCREEN_EXPERIMENT, "code_env_slope"))
-GAITLAB = (("table_4_7", "default"), (SCREEN_EXPERIMENT, "default"))
+# (the screen's own reference is ablation=gaitlab_env_slope: ablation=default there kept env=slope's Table 4.4
+# PPO values where the bundle has Table 4.6's, so its runs are a row of their own, not this reference)
+GAITLAB = (("table_4_7", "default"), (SCREEN_EXPERIMENT, "gaitlab_env_slope"))
+# screen rows whose variant name alone would mislead
+VARIANT_LABELS = {"default": "default (gaitlab's slope env with Table 4.4's PPO values)"}
 # longer runs that stand in for a screen row on their seed, cut to the budget as the references are:
 # (experiment_name, variant) -> the screen row they are (the blind bundle's seed 0 trained 5e6 steps)
 STAND_INS = {("vision_ablation_code_env", "code_env_slope"): "code_env_slope_blind"}
@@ -68,7 +72,7 @@ def _reference(candidates: Sequence[Run], like: Run, which: Sequence[tuple[str, 
 def row_label(run: Run) -> str:
     """The screen row a run is: its variant, or the row a longer run stands in for (STAND_INS)."""
     variant = str(run.get("variant", "default"))
-    return STAND_INS.get((str(run.get("experiment_name")), variant), variant)
+    return STAND_INS.get((str(run.get("experiment_name")), variant), VARIANT_LABELS.get(variant, variant))
 
 
 def _stand_ins(candidates: Sequence[Run], like: Run, budget: int, present: set[str]) -> list[Run]:

@@ -9,7 +9,9 @@
 defaults:
   - _self_
   - /envs: one
-  - /ablation: code_env_slope  # each slope row picks /ppo (Table 4.6's slope_small unless it says)
+  # each slope row picks /ppo (Table 4.6's slope_small unless it says); ablation=default picks none
+  # and so keeps env=slope's Table 4.4 values: gaitlab's env with Table 4.6 is ablation=gaitlab_env_slope
+  - /ablation: code_env_slope
   - override /env: slope
   - override /method: cpg_mod
 

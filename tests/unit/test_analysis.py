@@ -806,6 +806,26 @@ def test_a_seed_without_long_runs_takes_the_screens_own_code_env_slope_row_as_it
     assert math.isnan(rows[1]["kept"])  # no run of gaitlab's defaults for seed 1: nothing to place it against
 
 
+def test_the_screens_default_row_with_other_ppo_values_is_a_row_not_gaitlabs_reference(slope_screen_runs):
+    _screen_seed_1(slope_screen_runs)
+    screen = slope_screen_runs / "ablation_slope_screen"
+    own = {"experiment_name": "ablation_slope_screen", "train.total_timesteps": 4000, "seed": 1,
+           "env.start_pose": "pattern"}
+    _slope_copy(screen / "default" / "slope-cpg_mod" / "seed=1", {**own, "variant": "default", "ppo.n_steps": 65536},
+                "1,100,1.0,3000,0.2,False,True\n", timesteps=4000)
+    rows = {r["row"]: r for r in slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000)
+            if r["seed"] == 1}
+    default = rows["default (gaitlab's slope env with Table 4.4's PPO values)"]
+    assert "ppo.n_steps=65536" in default["restores"] and slope_screen.ROLES["gaitlab"] not in rows
+    assert math.isnan(rows["code_env_slope_minus_stand"]["kept"])  # no reference of gaitlab's setup on seed 1
+    _slope_copy(screen / "gaitlab_env_slope" / "slope-cpg_mod" / "seed=1", {**own, "variant": "gaitlab_env_slope"},
+                "1,100,1.0,3000,0.5,False,True\n", timesteps=4000)
+    rows = {r["row"]: r for r in slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000)
+            if r["seed"] == 1}
+    assert rows[slope_screen.ROLES["gaitlab"]]["run"] == "ablation_slope_screen/gaitlab_env_slope/slope-cpg_mod/seed=1"
+    assert rows["code_env_slope_minus_stand"]["kept"] == pytest.approx((1.5 - 0.5) / (6.0 - 0.5))
+
+
 def _plan(path: Path, entries: list[dict]) -> Path:
     path.write_text(yaml.safe_dump(entries))
     return path

@@ -145,6 +145,20 @@ def test_each_slope_screen_row_puts_back_one_gaitlab_default_into_code_env_slope
     assert getattr(row, other) == getattr(code, other)
 
 
+def test_the_slope_screen_gaitlab_reference_is_table_4_7s_setup_and_default_is_not():
+    reference = load_config(["experiment=ablation_slope_screen", "ablation=gaitlab_env_slope"])
+    code = load_config(["experiment=ablation_slope_screen", "ablation=code_env_slope"])
+    table_4_7 = load_config(["experiment=table_4_7", "method=cpg_mod"])
+    assert reference.variant == "gaitlab_env_slope" and reference.train.total_timesteps == 1_500_000
+    # Table 4.6's PPO values, as the bundle's: the two references differ in the env switches only
+    assert reference.ppo == code.ppo == table_4_7.ppo and reference.ppo.n_steps == 16384
+    assert reference.env == table_4_7.env and reference.sim == table_4_7.sim and reference.cpg == table_4_7.cpg
+    assert reference.env != code.env and reference.sim != code.sim
+    # ablation=default keeps env=slope's Table 4.4 values (the screen's default rows of seeds 1-6)
+    default = load_config(["experiment=ablation_slope_screen", "ablation=default"])
+    assert default.env == table_4_7.env and (default.ppo.n_steps, default.ppo.batch_size) == (65536, 8192)
+
+
 def test_the_slope_screen_segments_row_restores_the_thesis_texts_2_3_4_m():
     row = load_config(["experiment=ablation_slope_screen", "ablation=code_env_slope_minus_segments_2_3"])
     code = load_config(["experiment=ablation_slope_screen", "ablation=code_env_slope"])
