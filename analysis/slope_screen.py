@@ -31,7 +31,8 @@ SCREEN_EXPERIMENT = "ablation_slope_screen"
 # and none of them (gaitlab's slope defaults); a seed without a long run has them as screen rows
 BUNDLE = (("ablation_slope", "code_env_slope"), (SCREEN_EXPERIMENT, "code_env_slope"))
 # (the screen's own reference is ablation=gaitlab_env_slope: ablation=default there kept env=slope's Table 4.4
-# PPO values where the bundle has Table 4.6's, so its runs are a row of their own, not this reference)
+# PPO values where the bundle has Table 4.6's, so its runs are a row of their own, not this reference;
+# screen_groups also rejects any candidate whose PPO hyperparameters differ from the bundle run's)
 GAITLAB = (("table_4_7", "default"), (SCREEN_EXPERIMENT, "gaitlab_env_slope"))
 # screen rows whose variant name alone would mislead
 VARIANT_LABELS = {"default": "default (gaitlab's slope env with Table 4.4's PPO values)"}
@@ -57,13 +58,23 @@ def _stands_for(run: Run, like: Run, budget: int) -> bool:
             and (run.timesteps or 0) >= budget and not (run.meta.get("copied_from") or {}))
 
 
-def _reference(candidates: Sequence[Run], like: Run, which: Sequence[tuple[str, str]], budget: int) -> Optional[Run]:
+def ppo_settings(run: Run) -> dict[str, Any]:
+    """The PPO hyperparameters that shape a run's first steps: its ``ppo`` section without the
+    preset's name and its default budget (``train.total_timesteps`` is the budget trained)."""
+    return {key: value for key, value in (run.get("ppo") or {}).items() if key not in ("name", "total_timesteps")}
+
+
+def _reference(candidates: Sequence[Run], like: Run, which: Sequence[tuple[str, str]], budget: int,
+               ppo_of: Optional[Run] = None) -> Optional[Run]:
     """The first run of ``which``'s (experiment, variant) pairs with ``like``'s method, seed and
-    algorithm trained at least ``budget`` steps from scratch (a fork's early steps are another run's)."""
+    algorithm trained at least ``budget`` steps from scratch (a fork's early steps are another run's)
+    and, given ``ppo_of``, its PPO hyperparameters: a reference trained with other ones would set
+    them against the env switches (as the screen's ``default`` runs did)."""
     for experiment_variant in which:
         matches = [run for run in candidates
                    if (run.get("experiment_name"), run.get("variant", "default")) == experiment_variant
-                   and _stands_for(run, like, budget)]
+                   and _stands_for(run, like, budget)
+                   and (ppo_of is None or ppo_settings(run) == ppo_settings(ppo_of))]
         if matches:
             return sorted(matches, key=lambda run: run.name)[0]
     return None
@@ -97,7 +108,7 @@ def screen_groups(loaded: Sequence[Run]) -> list[tuple[int, Optional[Run], Optio
         members = [run for run in screen if (str(run.get("method.name")), run.seed, run.algo) == key]
         budget = max(int(run.get("train.total_timesteps")) for run in members)
         bundle = _reference(candidates, members[0], BUNDLE, budget)
-        gaitlab = _reference(candidates, members[0], GAITLAB, budget)
+        gaitlab = _reference(candidates, members[0], GAITLAB, budget, ppo_of=bundle)
         references = {run.root for run in (bundle, gaitlab) if run is not None}
         rows = [run for run in members if run.root not in references]
         rows += _stand_ins(candidates, members[0], budget, {row_label(run) for run in rows})
@@ -428,6 +439,6 @@ def screen_curves(loaded: Sequence[Run], bucket_steps: int = CURVE_BUCKET_STEPS)
 
 
 __all__ = ["ESCAPE_FELL_SHARE", "HISTORY_WINDOW_STEPS", "SCREEN_EXPERIMENT", "STOOD_TIME_LIMIT_SHARE",
-           "WINDOW_STEPS", "episode_ends", "escaped", "history_markdown", "kept_share", "row_label",
-           "screen_curves", "screen_groups", "screen_history", "screen_markdown", "screen_rows", "screen_runs",
+           "WINDOW_STEPS", "episode_ends", "escaped", "history_markdown", "kept_share", "ppo_settings",
+           "row_label",            "screen_curves", "screen_groups", "screen_history", "screen_markdown", "screen_rows", "screen_runs",
            "seed_summary", "seed_summary_markdown", "stood", "time_limit_steps", "window_numbers"]

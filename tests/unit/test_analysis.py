@@ -826,6 +826,20 @@ def test_the_screens_default_row_with_other_ppo_values_is_a_row_not_gaitlabs_ref
     assert rows["code_env_slope_minus_stand"]["kept"] == pytest.approx((1.5 - 0.5) / (6.0 - 0.5))
 
 
+def test_a_gaitlab_reference_trained_with_other_ppo_values_than_the_bundle_is_rejected(slope_screen_runs):
+    _screen_seed_1(slope_screen_runs)
+    _edit_config(slope_screen_runs / "table_4_7" / "slope-cpg_mod" / "seed=0", "ppo.learning_rate", 0.0002)
+    own = {"experiment_name": "ablation_slope_screen", "train.total_timesteps": 4000, "seed": 1,
+           "variant": "gaitlab_env_slope", "env.start_pose": "pattern", "ppo.batch_size": 8192}
+    _slope_copy(slope_screen_runs / "ablation_slope_screen" / "gaitlab_env_slope" / "slope-cpg_mod" / "seed=1", own,
+                "1,100,1.0,3000,0.5,False,True\n", timesteps=4000)
+    rows = slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000)
+    assert slope_screen.ROLES["gaitlab"] not in {r["row"] for r in rows}
+    assert all(math.isnan(r["kept"]) for r in rows if r["row"] == "code_env_slope_minus_stand")
+    mismatched = next(r for r in rows if r["row"] == "gaitlab_env_slope")  # shown as a row of its own
+    assert mismatched["seed"] == 1 and "ppo.batch_size=8192" in mismatched["restores"]
+
+
 def _plan(path: Path, entries: list[dict]) -> Path:
     path.write_text(yaml.safe_dump(entries))
     return path
