@@ -441,5 +441,5 @@ def screen_curves(loaded: Sequence[Run], bucket_steps: int = CURVE_BUCKET_STEPS)
 
 __all__ = ["ESCAPE_FELL_SHARE", "HISTORY_WINDOW_STEPS", "SCREEN_EXPERIMENT", "STOOD_TIME_LIMIT_SHARE",
            "WINDOW_STEPS", "episode_ends", "escaped", "history_markdown", "kept_share", "ppo_settings",
-           "row_label",            "screen_curves", "screen_groups", "screen_history", "screen_markdown", "screen_rows", "screen_runs",
-           "seed_summary", "seed_summary_markdown", "stood", "time_limit_steps", "window_numbers"]
+           "row_label", "screen_curves", "screen_groups", "screen_history", "screen_markdown", "screen_rows",
+           "screen_runs", "seed_summary", "seed_summary_markdown", "stood", "time_limit_steps", "window_numbers"]
