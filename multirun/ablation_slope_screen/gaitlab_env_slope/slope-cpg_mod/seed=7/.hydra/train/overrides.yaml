@@ -1,0 +1,5 @@
+- seed=7
+- ablation=gaitlab_env_slope
+- experiment=ablation_slope_screen
+- train.update_threads=1
+- train.progress_bar=False
