@@ -115,14 +115,14 @@ hydra:
     - hydra.mode=MULTIRUN
     task:
     - experiment=table_4_7
+    - method=cpg
+    - seed=0
     - train.update_threads=1
     - train.progress_bar=false
-    - method=cpg_mod
-    - seed=0
   job:
     name: gaitlab
     chdir: false
-    override_dirname: experiment=table_4_7,method=cpg_mod,seed=0,train.progress_bar=false,train.update_threads=1
+    override_dirname: experiment=table_4_7,method=cpg,seed=0,train.progress_bar=false,train.update_threads=1
     id: ???
     num: ???
     config_name: config
@@ -157,7 +157,7 @@ hydra:
       vae: default
       algo: ppo
       ppo: slope_small
-      method: cpg_mod
+      method: cpg
       env: slope
       hydra/env: default
       hydra/callbacks: null
@@ -244,7 +244,7 @@ env:
     - 6.0
     direction_deg: 90.0
 method:
-  name: cpg_mod
+  name: cpg
   residual_rad: 0.1
   action_mapping: clip
   residual_mapping: code
@@ -400,6 +400,7 @@ eval:
   inherit_perturbations: true
   tag: null
   out_dir: null
+  latent: live
 rollout:
   time_limit_s: null
 bench:
@@ -416,6 +417,10 @@ bench:
   - ppo
   - sac
   - td3
+fork:
+  source: null
+  why: ''
+  adopt: false
 video:
   trial: 0
   format: mp4
