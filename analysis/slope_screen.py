@@ -271,7 +271,8 @@ def seed_summary(rows: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL
                  history: Sequence[dict[str, Any]] = ()) -> list[dict[str, Any]]:
     """Per screen row (the references first): its seeds, how many escaped the fall basin, the two-sided
     Fisher exact p of that count against the bundle's (seeds are the unit), and how often the bundle escaped
-    on the row's own seeds (the leave-one-out rows run where it did). With the runs' ``history``
+    on the row's own seeds (the leave-one-out rows run where it did); the rank p of its mean final x is taken
+    against the bundle's seeds and against gaitlab's defaults' seeds (the "none" row). With the runs' ``history``
     (:func:`screen_history`) also how many seeds :func:`stood`, with that count's Fisher p."""
     standing = stood(history)
     by_row: dict[str, list[dict[str, Any]]] = {}
@@ -280,6 +281,7 @@ def seed_summary(rows: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL
     order = [ROLES["bundle"], ROLES["gaitlab"]]
     labels = [r for r in order if r in by_row] + sorted(r for r in by_row if r not in order)
     bundle = by_row.get(ROLES["bundle"], [])
+    gaitlab_x = [r["mean_final_x_m"] for r in by_row.get(ROLES["gaitlab"], [])]
     bundle_escaped = sum(escaped(r, fell_share) for r in bundle)
     summary = []
     for label in labels:
@@ -294,7 +296,9 @@ def seed_summary(rows: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL
                         "mean_final_x_m": float(pd.Series([r["mean_final_x_m"] for r in members]).mean()),
                         "fisher_p_vs_bundle": p, "rank_p_vs_bundle": seeds_rank_p(
                             [r["mean_final_x_m"] for r in members], [r["mean_final_x_m"] for r in bundle])
-                        if compared else math.nan, "shared_seeds": shared,
+                        if compared else math.nan,
+                        "rank_p_vs_gaitlab": seeds_rank_p([r["mean_final_x_m"] for r in members], gaitlab_x)
+                        if label != ROLES["gaitlab"] else math.nan, "shared_seeds": shared,
                         "bundle_escaped_on_shared": bundle_escaped_on_shared,
                         "replaying_seeds": sum(r["replays_bundle_until"] > 0 for r in members)})
         if standing:
@@ -308,10 +312,11 @@ def seed_summary(rows: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL
 def seed_summary_markdown(summary: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL_SHARE) -> str:
     """Markdown of :func:`seed_summary`."""
     headers = ["Row", "Seeds", "Escaped the fall basin", "Seeds escaped", "Mean final x over seeds [m]",
-               "Fisher p vs the bundle", "Rank p (mean final x) vs the bundle", "Bundle on the same seeds",
+               "Fisher p vs the bundle", "Rank p (mean final x) vs the bundle", "Rank p (mean final x) vs gaitlab's defaults",
+               "Bundle on the same seeds",
                "Seeds that began as the bundle's run"]
     body = [[r["row"], r["seeds"], f"{r['escaped']}/{r['n_seeds']}", r["escaped_seeds"] or "—", fmt(r["mean_final_x_m"]),
-             fmt_p(r["fisher_p_vs_bundle"]), fmt_p(r["rank_p_vs_bundle"]),
+             fmt_p(r["fisher_p_vs_bundle"]), fmt_p(r["rank_p_vs_bundle"]), fmt_p(r["rank_p_vs_gaitlab"]),
              f"{r['bundle_escaped_on_shared']}/{r['shared_seeds']}" if r["shared_seeds"] else "—",
              str(r["replaying_seeds"]) if r["shared_seeds"] else "—"] for r in summary]
     with_stood = bool(summary) and "stood" in summary[0]
@@ -322,7 +327,9 @@ def seed_summary_markdown(summary: Sequence[dict[str, Any]], fell_share: float =
     note = (f"A seed escaped when fewer than {100 * fell_share:.0f} % of the training episodes of its window fell "
             f"(the per-seed table above). Fisher p: two-sided exact test of the escaped counts against all the "
             f"bundle's seeds, seeds as the unit. Rank p: two-sided exact Mann-Whitney U test of the seeds' mean "
-            f"final x in the window (the measure 'kept' places) against the bundle's seeds'. Bundle on the same "
+            f"final x in the window (the measure 'kept' places) against the bundle's seeds', and against the seeds "
+            f"of gaitlab's defaults (the 'none' row: for a row that differs from it only in its PPO values, the "
+            f"test of those values). Bundle on the same "
             f"seeds: its escapes on this row's seeds. The "
             f"leave-one-out rows were run on seeds where the bundle escaped, so a same-seed comparison is not a test: "
             f"a switch that acts from the first step (start pose, observation, physics, terrain) makes the run a "

@@ -824,6 +824,11 @@ def test_the_screens_default_row_with_other_ppo_values_is_a_row_not_gaitlabs_ref
             if r["seed"] == 1}
     assert rows[slope_screen.ROLES["gaitlab"]]["run"] == "ablation_slope_screen/gaitlab_env_slope/slope-cpg_mod/seed=1"
     assert rows["code_env_slope_minus_stand"]["kept"] == pytest.approx((1.5 - 0.5) / (6.0 - 0.5))
+    # the row that differs from gaitlab's only in its PPO values is ranked against gaitlab's seeds 0 (1.5 m)
+    # and 1 (0.5 m): its one seed (0.2 m) below both, 1 of C(3, 1) = 3 orderings, doubled
+    summary = {r["row"]: r for r in slope_screen.seed_summary(
+        slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000))}
+    assert summary[default["row"]]["rank_p_vs_gaitlab"] == pytest.approx(2 / 3)
 
 
 def test_a_gaitlab_reference_trained_with_other_ppo_values_than_the_bundle_is_rejected(slope_screen_runs):
@@ -938,8 +943,10 @@ def test_the_screen_counts_per_row_the_seeds_that_left_the_fall_basin_and_tests_
     markdown = slope_screen.seed_summary_markdown(list(summary.values()))
     # ranks: both of its seeds (2.5, 1.5 m) below both of the bundle's (7.25, 6.0 m): 2 of C(4, 2) = 6 orderings
     assert minus_stand["rank_p_vs_bundle"] == pytest.approx(1 / 3)
-    assert "| code_env_slope_minus_stand | 0, 1 | 0/2 | — | 2.00 | 0.33 | 0.33 | 2/2 | 0 |" in markdown
-    assert "| all five switches (code_env_slope) | 0, 1 | 2/2 | 0, 1 | 6.62 | — | — | — |" in markdown
+    # against gaitlab's one seed (1.5 m): the bundle's two above it, 2 of C(3, 1) = 3 orderings as extreme
+    assert bundle["rank_p_vs_gaitlab"] == pytest.approx(2 / 3) and math.isnan(gaitlab["rank_p_vs_gaitlab"])
+    assert "| code_env_slope_minus_stand | 0, 1 | 0/2 | — | 2.00 | 0.33 | 0.33 | 1.00 | 2/2 | 0 |" in markdown
+    assert "| all five switches (code_env_slope) | 0, 1 | 2/2 | 0, 1 | 6.62 | — | — | 0.67 | — |" in markdown
     make_tables.main([str(slope_screen_runs), "--out", str(tmp_path / "out")])
     written = pd.read_csv(tmp_path / "out" / "slope_screen_seeds.csv").set_index("row")
     assert written.loc["code_env_slope_minus_stand", "escaped"] == 0
