@@ -7,7 +7,9 @@ Every run directory under the roots (finished or not: any directory with ``meta.
 ``method.name``, ``algo.name`` and ``seed`` (and ``variant``, the ablation row, where the cell names
 one). A cell shows its furthest run: evaluated (``done``),
 trained but not evaluated, or resumable from its newest checkpoint, with the training hours left
-at the mean speed of the runs of the same env, vision setting and algorithm measured here.
+at the mean speed of the runs of the same env, vision setting and algorithm measured here, and
+how its training episodes ended over its last 250,000 timesteps (``train/monitor.csv``), so a
+run that spans sessions shows whether it is learning before it is evaluated.
 """
 
 from __future__ import annotations
@@ -29,10 +31,12 @@ if __package__ in (None, ""):  # run as a script: make the repository importable
 
 from analysis import collect  # noqa: E402
 from analysis.formatting import fmt_int, markdown_table  # noqa: E402
+from analysis.slope_screen import window_numbers  # noqa: E402
 from gaitlab import runs  # noqa: E402
 
 PLAN = Path(__file__).resolve().parent / "planned_runs.yaml"
 CELL_KEYS = ("experiment", "env", "method", "algo", "seed", "variant")
+TRAINING_WINDOW_STEPS = 250_000
 
 
 @dataclass(frozen=True)
@@ -67,6 +71,7 @@ class RunState:
     budget: int
     steps_per_s: Optional[float]
     evaluations: dict[str, dict[str, Any]]
+    training: Optional[dict[str, float]] = None  # :func:`training_window` of its monitor
 
     @property
     def key(self) -> tuple[str, str, str, str, int]:
@@ -105,6 +110,17 @@ def _get(config: dict[str, Any], dotted: str, default: Any = None) -> Any:
     return node
 
 
+def training_window(root: Path, window: int = TRAINING_WINDOW_STEPS) -> Optional[dict[str, float]]:
+    """How the run's training episodes that ended in its last ``window`` logged timesteps ended
+    (:func:`analysis.slope_screen.window_numbers`, plus ``to_timesteps``); None without episodes."""
+    monitor = runs.RunPaths(root).monitor
+    episodes = runs.load_monitor(root) if monitor.is_file() and monitor.stat().st_size else None
+    if episodes is None or episodes.empty or "timesteps" not in episodes:
+        return None
+    end = int(episodes["timesteps"].max())
+    return {**window_numbers(episodes, end, window), "to_timesteps": end}
+
+
 def read_run(root: Path) -> Optional[RunState]:
     """The state of the run in ``root`` (None when it is not a training run)."""
     config, meta = runs.read_config(root), runs.read_meta(root)
@@ -122,7 +138,7 @@ def read_run(root: Path) -> Optional[RunState]:
         status=str(meta.get("status", "")), timesteps=timesteps,
         budget=int(meta.get("total_timesteps") or _get(config, "train.total_timesteps", 0) or 0),
         steps_per_s=float(meta["mean_steps_per_s"]) if meta.get("mean_steps_per_s") else None,
-        evaluations=evaluations)
+        evaluations=evaluations, training=training_window(root))
 
 
 def scan_runs(roots: Iterable[Path]) -> list[RunState]:
@@ -167,6 +183,14 @@ def _evaluation_text(state: RunState) -> str:
     return "; ".join(parts) or "—"
 
 
+def _training_text(numbers: Optional[dict[str, float]]) -> str:
+    if not numbers:
+        return "—"
+    return (f"to {numbers['to_timesteps']:,}: {numbers['episodes']} episodes, {numbers['mean_final_x_m']:.2f} m "
+            f"(farthest {numbers['max_final_x_m']:.2f}), {100 * numbers['fell_share']:.0f} % fell, "
+            f"{100 * numbers['reached_goal_share']:.0f} % at the goal")
+
+
 def status_rows(cells: Sequence[Cell], states: Sequence[RunState], planned: dict[Cell, tuple[int, bool]],
                 base: Optional[Path] = None) -> list[dict[str, Any]]:
     """One row per planned cell: its furthest run's state, or not started; ``planned`` holds each
@@ -181,7 +205,7 @@ def status_rows(cells: Sequence[Cell], states: Sequence[RunState], planned: dict
                                "variant": cell.variant or "", "env": cell.env, "method": cell.method,
                                "algo": cell.algo, "seed": cell.seed,
                                "state": "not started", "run_dir": "", "timesteps": 0, "budget": budget,
-                               "evaluation": "—"}
+                               "evaluation": "—", "training": "—"}
         if state is not None:
             if state.done:
                 label = "evaluated"
@@ -191,7 +215,8 @@ def status_rows(cells: Sequence[Cell], states: Sequence[RunState], planned: dict
                 label = f"resumable at {state.timesteps:,}" if state.timesteps else "started, no checkpoint"
             budget, vision = (state.budget or budget), state.vision
             row.update(state=label, run_dir=str(state.root.relative_to(base)) if base else str(state.root),
-                       timesteps=state.timesteps, budget=budget, evaluation=_evaluation_text(state))
+                       timesteps=state.timesteps, budget=budget, evaluation=_evaluation_text(state),
+                       training=_training_text(state.training))
         left = 0 if row["state"] == "evaluated" else max(budget - row["timesteps"], 0)
         speed, exact = speed_for(cell.env, vision, cell.algo, states)
         row["hours_left"] = left / speed / 3600.0 if (left and speed) else (0.0 if not left else None)
@@ -211,11 +236,12 @@ def _hours(row: dict[str, Any]) -> str:
 def status_markdown(rows: Sequence[dict[str, Any]]) -> str:
     """The status table, with the training hours still to run per issue."""
     table = markdown_table(
-        ["Issue", "Runs", "Method", "Algo", "Seed", "State", "Timesteps", "Budget", "Evaluation (success, mean final x)",
+        ["Issue", "Runs", "Method", "Algo", "Seed", "State", "Timesteps", "Budget",
+         f"Training episodes, last {TRAINING_WINDOW_STEPS:,} steps (mean final x)", "Evaluation (success, mean final x)",
          "Training h left"],
         [[str(r["issue"]), r["title"] + (f" (`ablation={r['variant']}`)" if r["variant"] else ""), r["method"],
           r["algo"], str(r["seed"]), r["state"], fmt_int(r["timesteps"]),
-          fmt_int(r["budget"]), r["evaluation"],
+          fmt_int(r["budget"]), r["training"], r["evaluation"],
           _hours(r)] for r in rows])
     totals = []
     for issue in sorted({r["issue"] for r in rows}):
@@ -225,7 +251,9 @@ def status_markdown(rows: Sequence[dict[str, Any]]) -> str:
                       f"{sum(known):.1f} h of training left in the {len(known)} cells with a measured speed")
     note = ("One row per run the open issues ask for (`analysis/planned_runs.yaml`), matched to run directories by "
             "experiment_name, env, method, algorithm and seed (and the ablation row where one is named); a cell shows its furthest run. Timesteps: where a "
-            "resume starts (the newest checkpoint) or the trained steps. Training h left: the budget still to train "
+            "resume starts (the newest checkpoint) or the trained steps. Training episodes: those of train/monitor.csv "
+            f"that ended in the last {TRAINING_WINDOW_STEPS:,} timesteps it logged (a live run's go past its "
+            "checkpoint). Training h left: the budget still to train "
             "at the mean steps/s (meta.json) of this env's runs with the same vision setting and algorithm, on this "
             "machine, one run per core (≈: no such run measured yet, the same algorithm on this env or elsewhere); evaluation (about 40 min for 50 trials of three policies on slope) not "
             "included. " + "; ".join(totals) + ".")
@@ -278,7 +306,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
 
 
 __all__ = ["Cell", "RunState", "build_status", "load_plan", "read_run", "scan_runs", "speed_for", "status_markdown",
-           "status_rows"]
+           "status_rows", "training_window"]
 
 
 if __name__ == "__main__":

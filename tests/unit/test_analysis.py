@@ -897,7 +897,26 @@ def test_run_status_shows_each_planned_run_evaluated_resumable_or_not_started(st
     # the preset sees, the fixture's runs are blind: the slope PPO speed stands in, marked as an estimate
     assert fresh["hours_left"] == pytest.approx(5_000_000 / speed / 3600) and fresh["speed_estimated"]
     assert not resumable["speed_estimated"]
+    assert fresh["training"] == "—"
     assert "issue 11: 1 of 4 evaluated" in markdown
+
+
+def test_run_status_shows_how_a_runs_last_training_episodes_ended(status_runs):
+    from analysis import run_status
+
+    unfinished = status_runs / "table_4_5" / "slope-cpg_mod" / "seed=1"
+    (unfinished / "train" / "monitor.csv").write_text(
+        "r,l,t,timesteps,x_m,reached_goal,fell\n1,100,0.1,1000,0.5,False,True\n"
+        "1,100,0.2,2000,1.5,False,True\n1,100,0.3,3000,10.0,True,False\n")
+    # the episodes ending after 3,000 - 1,500 timesteps: the last two
+    assert run_status.training_window(unfinished, window=1500) == {
+        "episodes": 2, "mean_final_x_m": 5.75, "max_final_x_m": 10.0, "reached_goal_share": 0.5,
+        "fell_share": 0.5, "mean_return": 1.0, "to_timesteps": 3000}
+    state = run_status.read_run(unfinished)  # the default 250,000-step window holds all three
+    assert run_status._training_text(state.training) == (
+        "to 3,000: 3 episodes, 4.00 m (farthest 10.00), 67 % fell, 33 % at the goal")
+    (unfinished / "train" / "monitor.csv").write_text("r,l,t,timesteps,x_m,reached_goal,fell\n")
+    assert run_status.training_window(unfinished) is None  # started, no episode ended yet
 
 
 def test_run_status_cli_writes_its_table_and_names_a_malformed_plan(status_runs, tmp_path, capsys):
