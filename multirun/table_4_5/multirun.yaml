@@ -400,6 +400,7 @@ eval:
   inherit_perturbations: true
   tag: null
   out_dir: null
+  latent: live
 rollout:
   time_limit_s: null
 bench:
@@ -419,6 +420,7 @@ bench:
 fork:
   source: null
   why: ''
+  adopt: false
 video:
   trial: 0
   format: mp4
