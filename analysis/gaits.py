@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 from collections import Counter
+from pathlib import Path
 from typing import Any, Callable, Optional, Sequence
 
 import numpy as np
@@ -60,20 +61,67 @@ def untraced_evaluations(groups: Sequence[Group], env: Optional[str] = None) -> 
     trace.csv here: .gitignore keeps some traces on the machine that ran the evaluation, so a
     clone's gait tables leave those rows out (re-evaluating the run writes the trace again).
     ``env``: only runs of that ``env.name``."""
-    return sorted({f"{run_dir_label(run)} ({run.policy})" for group in groups for run in group.runs
+    return sorted({evaluation_label(run) for group in groups for run in group.runs
                    if run.get("method.name") in CPG_METHODS and env in (None, run.get("env.name"))
                    and (RunPaths(run.root).eval_dir(run.evaluation) / "trials.csv").exists()
                    and not has_cpg_trace(run)})
 
 
-def untraced_note(untraced: Sequence[str]) -> str:
-    """The sentence a gait table adds when evaluations were left out for want of their trace."""
-    if not untraced:
-        return ""
-    per_directory = Counter(label.split("/", 1)[0] for label in untraced)
-    counts = ", ".join(f"{top} {n}" for top, n in sorted(per_directory.items()))
-    return (f" Left out for want of their recorded trial (trace.csv, kept local by .gitignore on the machine that "
-            f"evaluated them; re-evaluating a run writes it again): {len(untraced)} evaluation(s), {counts}.")
+def untraced_note(untraced: Sequence[str], carried: int = 0, csv_name: str = "gaits.csv") -> str:
+    """The sentences a gait table adds for evaluations without their trace here: ``carried`` rows
+    taken from the table's previous build (``csv_name``), the ``untraced`` ones left out."""
+    note = ""
+    if carried:
+        note += (f" † {carried} row(s) carried from this table's previous build (analysis/out/{csv_name}): their "
+                 "trace.csv is not on this machine, and their trials.csv still has the trials and success rate the "
+                 "row was built from.")
+    if untraced:
+        per_directory = Counter(label.split("/", 1)[0] for label in untraced)
+        counts = ", ".join(f"{top} {n}" for top, n in sorted(per_directory.items()))
+        note += (f" Left out for want of their recorded trial (trace.csv, kept local by .gitignore on the machine "
+                 f"that evaluated them; re-evaluating a run writes it again): {len(untraced)} evaluation(s), {counts}.")
+    return note
+
+
+def evaluation_label(run: Run) -> str:
+    """``<run dir> (<policy>)``: one evaluation of a run, as the gait tables key it."""
+    return f"{run_dir_label(run)} ({run.policy})"
+
+
+def row_label(row: dict[str, Any]) -> str:
+    """:func:`evaluation_label` of a gait-table row."""
+    return f"{row['run_dir']} ({row['policy']})"
+
+
+def previous_rows(csv: Path) -> dict[str, dict[str, Any]]:
+    """The rows of a gait table's previous build (its CSV), by :func:`row_label` ({} when absent)."""
+    if not csv.exists():
+        return {}
+    table = pd.read_csv(csv)
+    if "on_bounds" in table:
+        table["on_bounds"] = table["on_bounds"].fillna("")
+    return {row_label(row): row for row in table.to_dict("records")}
+
+
+def carried_row(run: Run, table: str, label: str, previous: dict[str, dict[str, Any]],
+                check: Callable[[Run, dict[str, Any]], bool]) -> Optional[dict[str, Any]]:
+    """The previous build's row of a CPG evaluation that has its trials but no trace here, when
+    ``check(run, row)`` accepts it (None otherwise); its table and label are the current ones."""
+    if run.get("method.name") not in CPG_METHODS or has_cpg_trace(run):
+        return None
+    if not (RunPaths(run.root).eval_dir(run.evaluation) / "trials.csv").exists():
+        return None
+    old = previous.get(evaluation_label(run))
+    if old is None or not check(run, old):
+        return None
+    return {**old, "table": table, "label": label, "carried": True}
+
+
+def same_trials(run: Run, row: dict[str, Any]) -> bool:
+    """Whether the run's trials.csv still has the trial count and success rate ``row`` was built from."""
+    trials = run.trials()
+    return (int(row["trials"]) == len(trials)
+            and math.isclose(float(row["success_rate"]), float(trials["reached_goal"].astype(bool).mean()), abs_tol=1e-6))
 
 
 def cpg_bounds(run: Run) -> tuple[np.ndarray, np.ndarray]:
@@ -115,7 +163,13 @@ def gait_row(run: Run, table: str, label: str) -> Optional[dict[str, Any]]:
     row["stride_m"] = speed / row["f"] if row["f"] > 0 else math.nan
     row["on_bounds"] = " ".join(parameters_on_bounds(steps, low, high))
     row["run"] = run.name
+    row["carried"] = False
     return row
+
+
+def carried_mark(row: dict[str, Any]) -> str:
+    """The Run cell: the run directory, marked † when the row was carried from the previous build."""
+    return f"{row['run_dir']} †" if row.get("carried") else str(row["run_dir"])
 
 
 RowFn = Callable[[Run, str, str], Optional[dict[str, Any]]]
@@ -126,16 +180,20 @@ def rows_for(groups: Sequence[Group], row_fn: RowFn) -> list[dict[str, Any]]:
     return [row for group in groups for run in group.runs if (row := row_fn(run, group.table, group.label)) is not None]
 
 
-def gait_rows(groups: Sequence[Group]) -> list[dict[str, Any]]:
-    """One row per evaluation of every CPG run in ``groups`` (tables and ablations alike)."""
-    return rows_for(groups, gait_row)
+def gait_rows(groups: Sequence[Group], previous: Optional[dict[str, dict[str, Any]]] = None) -> list[dict[str, Any]]:
+    """One row per evaluation of every CPG run in ``groups`` (tables and ablations alike); an
+    evaluation without its trace here keeps its row from ``previous`` (:func:`previous_rows`)
+    while its trials are unchanged (``carried`` true)."""
+    previous = previous or {}
+    return rows_for(groups, lambda run, table, label: gait_row(run, table, label)
+                    or carried_row(run, table, label, previous, same_trials))
 
 
 def gaits_markdown(rows: Sequence[dict[str, Any]], untraced: Sequence[str] = ()) -> str:
     """Markdown of the gaits table (``untraced``: evaluations left out, :func:`untraced_evaluations`)."""
     headers = ["Run", "Method", "Policy", "Success", "Mean |y| [m]", "Failed trials end [s]",
                "Speed [m/s]", "f [Hz]", "A_h", "A_st", "A_sw", "d", "o_h", "o_k", "Stride [m]", "On a bound"]
-    body = [[r["run_dir"], r["method_label"], f"{r['policy']}, {r['model']}", f"{100 * r['success_rate']:.0f} %",
+    body = [[carried_mark(r), r["method_label"], f"{r['policy']}, {r['model']}", f"{100 * r['success_rate']:.0f} %",
              fmt(r["mean_abs_final_y_m"]), fmt(r["failed_median_duration_s"], 1), fmt(r["speed_mps"]),
              *(fmt(r[name]) for name in cpg.PARAM_NAMES), fmt(r["stride_m"]), r["on_bounds"] or "—"] for r in rows]
     note = (
@@ -146,5 +204,5 @@ def gaits_markdown(rows: Sequence[dict[str, Any]], untraced: Sequence[str] = ())
         f"run's cpg.freq_range and cpg.duty_range) from "
         f"a bound for at least {100 * ON_BOUND_SHARE:g} % of those steps. Success, drift and the median "
         "duration of the failed trials are over all trials of the evaluation."
-    ) + untraced_note(untraced)
+    ) + untraced_note(untraced, sum(bool(r.get("carried")) for r in rows))
     return "### Gaits of the evaluated CPG policies\n\n" + markdown_table(headers, body) + "\n\n" + note

@@ -469,20 +469,23 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
         write(out, "algorithms", markdown, rows)
         sections.append(markdown)
 
+    # an evaluation whose trace.csv is not here (.gitignore) keeps its row from the previous build
     policy_groups = [g for key, groups in grouped.items() if key != "table_3_2" for g in groups]
-    untraced = gaits.untraced_evaluations(policy_groups)
-    if untraced:
-        print(f"analysis: {len(untraced)} CPG evaluation(s) have no trace.csv here; the gait tables leave them out",
-              file=sys.stderr)
-    rows = gaits.gait_rows(policy_groups)
+    rows = gaits.gait_rows(policy_groups, gaits.previous_rows(out / "gaits.csv"))
+    carried = {gaits.row_label(r) for r in rows if r["carried"]}
+    untraced = [label for label in gaits.untraced_evaluations(policy_groups) if label not in carried]
+    if carried or untraced:
+        print(f"analysis: {len(carried) + len(untraced)} CPG evaluation(s) have no trace.csv here; the gait tables "
+              f"carry {len(carried)} row(s) from their previous build and leave {len(untraced)} out", file=sys.stderr)
     if rows:
         markdown = gaits.gaits_markdown(rows, untraced)
         write(out, "gaits", markdown, rows)
         sections.append(markdown)
 
-    rows = terrain_gaits.terrain_gait_rows(policy_groups)
+    rows = terrain_gaits.terrain_gait_rows(policy_groups, gaits.previous_rows(out / "terrain_gaits.csv"), carried)
     if rows:  # plain runs never cross a ramp: only slope evaluations are missed
-        markdown = terrain_gaits.terrain_gaits_markdown(rows, gaits.untraced_evaluations(policy_groups, env="slope"))
+        untraced_slope = [label for label in gaits.untraced_evaluations(policy_groups, env="slope") if label not in carried]
+        markdown = terrain_gaits.terrain_gaits_markdown(rows, untraced_slope)
         write(out, "terrain_gaits", markdown, rows)
         sections.append(markdown)
 

@@ -11,7 +11,7 @@ plain run) give no row.
 
 from __future__ import annotations
 
-from typing import Any, Optional, Sequence
+from typing import Any, Collection, Optional, Sequence
 
 import numpy as np
 import pandas as pd
@@ -19,7 +19,8 @@ import pandas as pd
 from analysis.collect import Group, Run, method_label
 from analysis.falls import FLAT, RAMP
 from analysis.formatting import fmt, markdown_table
-from analysis.gaits import cpg_bounds, has_cpg_trace, rows_for, run_dir_label, settled, untraced_note
+from analysis.gaits import (carried_mark, carried_row, cpg_bounds, evaluation_label, has_cpg_trace, rows_for,
+                            run_dir_label, settled, untraced_note)
 from gaitlab import cpg
 
 MIN_TERRAIN_S = 0.5  # a terrain needs this much of the settled trace (a quarter-stride at 2 Hz is 0.125 s)
@@ -71,12 +72,19 @@ def terrain_gait_row(run: Run, table: str, label: str) -> Optional[dict[str, Any
         "run_dir": run_dir_label(run),
         "policy": run.policy, "model": run.model,
         "energy_weight": float(run.get("reward.energy_weight", 0.0) or 0.0), **shift, "run": run.name,
+        "carried": False,
     }
 
 
-def terrain_gait_rows(groups: Sequence[Group]) -> list[dict[str, Any]]:
-    """One row per evaluation of every CPG run in ``groups`` whose recorded trial crosses both terrains."""
-    return rows_for(groups, terrain_gait_row)
+def terrain_gait_rows(groups: Sequence[Group], previous: Optional[dict[str, dict[str, Any]]] = None,
+                      carried: Collection[str] = ()) -> list[dict[str, Any]]:
+    """One row per evaluation of every CPG run in ``groups`` whose recorded trial crosses both
+    terrains; an evaluation without its trace here keeps its row from ``previous``
+    (:func:`analysis.gaits.previous_rows`) when its label is in ``carried`` (the gaits table's
+    carried rows, whose trials were checked)."""
+    previous = previous or {}
+    return rows_for(groups, lambda run, table, label: terrain_gait_row(run, table, label)
+                    or carried_row(run, table, label, previous, lambda run, row: evaluation_label(run) in carried))
 
 
 def terrain_gaits_markdown(rows: Sequence[dict[str, Any]], untraced: Sequence[str] = ()) -> str:
@@ -84,7 +92,7 @@ def terrain_gaits_markdown(rows: Sequence[dict[str, Any]], untraced: Sequence[st
     evaluations left out for want of their trace (:func:`analysis.gaits.untraced_evaluations`)."""
     headers = ["Run", "Method", "Policy", "Energy weight", "Flat / ramp [s]", "Speed flat → ramp [m/s]",
                *cpg.PARAM_NAMES, "Largest shift"]
-    body = [[r["run_dir"], r["method_label"], f"{r['policy']}, {r['model']}", fmt(r["energy_weight"], 1),
+    body = [[carried_mark(r), r["method_label"], f"{r['policy']}, {r['model']}", fmt(r["energy_weight"], 1),
              f"{r['flat_s']:.1f} / {r['ramp_s']:.1f}", f"{fmt(r['speed_flat_mps'])} → {fmt(r['speed_ramp_mps'])}",
              *(f"{fmt(r[f'{n}_flat'])} → {fmt(r[f'{n}_ramp'])} ({100 * r[f'{n}_shift']:+.0f} %)" for n in cpg.PARAM_NAMES),
              f"{r['largest_shift']} {100 * r['largest_shift_share']:+.0f} %"] for r in rows]
@@ -94,5 +102,5 @@ def terrain_gaits_markdown(rows: Sequence[dict[str, Any]], untraced: Sequence[st
         "shift as a share of the parameter's Table 3.5 range. A gait that adapts to the ramps, as Figure 4.7 "
         "suggests, shows shifts of several per cent; one trial per row, so read a shift of a per cent or two as "
         f"noise. Runs that spend under {MIN_TERRAIN_S:g} s on either terrain (all plain runs) are left out."
-    ) + untraced_note(untraced)
+    ) + untraced_note(untraced, sum(bool(r.get("carried")) for r in rows), "terrain_gaits.csv")
     return "### Gait on platforms and on ramps\n\n" + markdown_table(headers, body) + "\n\n" + note

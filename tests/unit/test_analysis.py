@@ -987,6 +987,31 @@ def test_gait_tables_say_which_evaluations_they_leave_out_for_want_of_a_trace(tm
     assert gaits.untraced_note([]) == ""
 
 
+def test_gait_tables_carry_a_row_whose_trace_went_while_its_trials_are_unchanged(tmp_path):
+    root = tmp_path / "multirun"
+    _copy_run("table_4_3/plain-cpg_mod/seed=0", root / "table_4_3" / "plain-cpg_mod" / "seed=0")
+    slope = _copy_run("table_4_7/slope-cpg_mod/seed=0", root / "table_4_7" / "slope-cpg_mod" / "seed=0")
+    out = tmp_path / "out"
+    make_tables.main([str(root), "--out", str(out), *FIXTURE_ARGS])  # built where the trace is
+    built = pd.read_csv(out / "gaits.csv").set_index("run_dir").loc["table_4_7/slope-cpg_mod/seed=0"]
+    assert not built["carried"]
+    (slope / "eval" / "trace.csv").unlink()  # a clone: the next build has no trace to read
+    make_tables.main([str(root), "--out", str(out), *FIXTURE_ARGS])
+    gaits_table = (out / "gaits.md").read_text()
+    assert "| table_4_7/slope-cpg_mod/seed=0 † |" in gaits_table and "† 1 row(s) carried" in gaits_table
+    assert "Left out for want" not in gaits_table
+    carried = pd.read_csv(out / "gaits.csv").set_index("run_dir").loc["table_4_7/slope-cpg_mod/seed=0"]
+    assert carried["carried"] and carried["f"] == pytest.approx(built["f"], rel=1e-5)
+    assert carried["speed_mps"] == pytest.approx(built["speed_mps"], rel=1e-5)
+    # a re-evaluation with other trials (here: one trial fewer) no longer matches the carried row: it is left out
+    trials = pd.read_csv(slope / "eval" / "trials.csv")
+    trials.iloc[1:].to_csv(slope / "eval" / "trials.csv", index=False)
+    make_tables.main([str(root), "--out", str(out), *FIXTURE_ARGS])
+    gaits_table = (out / "gaits.md").read_text()
+    assert "| table_4_3/plain-cpg_mod/seed=0 |" in gaits_table and "| table_4_7/slope-cpg_mod/seed=0" not in gaits_table
+    assert "1 evaluation(s), table_4_7 1." in gaits_table and "carried" not in gaits_table
+
+
 def test_run_status_matches_a_cell_that_names_an_ablation_row_to_that_row_only(slope_screen_runs, tmp_path):
     from analysis import run_status
 
