@@ -282,13 +282,17 @@ def final_position_histograms(groups: Sequence[Group], table: str, figure: str, 
 # Figures 4.3 / 4.7 (CPG parameters) and 4.4 / 4.8 (motor positions) of a cpg_mod trace
 
 
+TRACE_METHODS = ("cpg_mod", "cpg")  # the thesis shows PPO+CPG+mod; PPO+CPG when only it succeeded
+
+
 def best_trace(groups: Sequence[Group], tables: Sequence[str]) -> tuple[Run, pd.DataFrame, bool]:
-    """A cpg_mod run's recorded trial: one that reached the goal if any table has one (the first
-    such table in ``tables``, then the fastest), else the longest trial."""
+    """The recorded trial the thesis's gait figures show: a PPO+CPG+mod trial that reached the goal
+    if any table has one (the first such table in ``tables``, then the fastest); else a PPO+CPG
+    trial that did (same order); else PPO+CPG+mod's longest trial."""
     candidates = []
     for table in tables:
         for group in groups:
-            if group.table != table or group.key != "cpg_mod":
+            if group.table != table or group.key not in TRACE_METHODS:
                 continue
             for run in group.runs:
                 paths = runs.RunPaths(run.root)
@@ -296,10 +300,14 @@ def best_trace(groups: Sequence[Group], tables: Sequence[str]) -> tuple[Run, pd.
                     continue
                 trials = run.trials()
                 reached = trials["reached_goal"].astype(bool)
+                if group.key != "cpg_mod" and not reached.any():
+                    continue  # PPO+CPG stands in only with a success
                 # evaluate.py records the fastest successful trial if any, else the longest
                 goal_time = float(trials.loc[reached, "goal_time_s"].min()) if reached.any() else math.inf
                 duration = float(trials["duration_s"].max())
-                candidates.append(((not reached.any(), tables.index(table), goal_time, -duration, run.name), run))
+                rank = (not reached.any(), TRACE_METHODS.index(group.key), tables.index(table), goal_time, -duration,
+                        run.name)
+                candidates.append((rank, run))
     if not candidates:
         commands = " or ".join(collect.TABLES[t].command for t in tables)
         raise Skip(f"no finished cpg_mod run with eval/trace.csv; produce them with: {commands}")
@@ -319,7 +327,10 @@ def _terrain_legend(trace: pd.DataFrame) -> list:
 
 def _trace_title(figure: str, what: str, run: Run, success: bool, env_words: str) -> str:
     status = "successful trial" if success else "no successful trial: the longest one"
-    return f"Figure {figure}: {what}, PPO+CPG+mod, {env_words}\n{run.name} ({status})"
+    method = collect.method_label(str(run.get("method.name")), run.algo)
+    if method != "PPO+CPG+mod":
+        status += "; no PPO+CPG+mod trial reached the goal"
+    return f"Figure {figure}: {what}, {method}, {env_words}\n{run.name} ({status})"
 
 
 def cpg_parameters(groups: Sequence[Group], tables: Sequence[str], figure: str, path: Path) -> Path:

@@ -580,6 +580,35 @@ def test_slope_gait_figures_take_a_successful_trial_from_any_table(tmp_path):
     assert collect.table_of(run) == "table_4_7" and success
 
 
+def test_slope_gait_figures_show_a_successful_ppo_cpg_trial_only_when_no_ppo_cpg_mod_trial_succeeded(tmp_path):
+    """The thesis draws Figures 4.7/4.8 from a successful PPO+CPG+mod trial; PPO+CPG stands in only with a success."""
+    mod = _copy_run("table_4_7/slope-cpg_mod/seed=0", tmp_path / "table_4_7" / "slope-cpg_mod" / "seed=0")
+    plain = _copy_run("table_4_7/slope-cpg/seed=0", tmp_path / "table_4_7" / "slope-cpg" / "seed=0")
+    shutil.copy(mod / "eval" / "trace.csv", plain / "eval" / "trace.csv")  # the fixture keeps cpg_mod's trace only
+
+    def chosen() -> tuple[str, bool]:
+        groups = [g for groups in collect.group_runs(collect.load_runs([tmp_path])).values() for g in groups]
+        run, _, success = make_figures.best_trace(groups, ("table_4_5", "table_4_7"))
+        return str(run.get("method.name")), success
+
+    def succeed(run_dir: Path) -> None:
+        trials = pd.read_csv(run_dir / "eval" / "trials.csv")
+        trials["reached_goal"] = False
+        trials.loc[0, ["reached_goal", "goal_time_s"]] = [True, 0.2]
+        trials.to_csv(run_dir / "eval" / "trials.csv", index=False)
+
+    for run_dir in (mod, plain):
+        trials = pd.read_csv(run_dir / "eval" / "trials.csv")
+        trials.assign(reached_goal=False).to_csv(run_dir / "eval" / "trials.csv", index=False)
+    assert chosen() == ("cpg_mod", False)  # nobody succeeded: PPO+CPG+mod's longest trial
+    succeed(plain)
+    assert chosen() == ("cpg", True)
+    succeed(mod)
+    assert chosen() == ("cpg_mod", True)
+    made = make_figures.make_figures([tmp_path], tmp_path / "figures", only=["fig_4_7", "fig_4_8"])
+    assert all(path is not None and path.stat().st_size > 0 for path in made.values())
+
+
 def test_seed_level_fisher_p_matches_the_hypergeometric_tail():
     # 3 of 3 seeds learn against 0 of 5: only this table is as extreme, P = 1 / C(8, 3)
     assert ablation.seeds_fisher_p(3, 3, 0, 5) == pytest.approx(1 / 56)
