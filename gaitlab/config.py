@@ -158,12 +158,15 @@ def _check_optional_range(key: str, pair: Optional[Sequence[float]], low: float 
 
 @dataclass
 class NoiseConfig:
-    """Sensor noise on the observation (an extension, thesis §5.2; all 0 = off, the thesis).
+    """Sensor and actuation noise (an extension, thesis §5.2; all 0 = off, the thesis).
 
     Gaussian white noise on the IMU readings (roll, pitch; rates) and the joint angles, plus
     a slowly drifting IMU bias (an Ornstein-Uhlenbeck process with stationary std
     ``imu_bias_std_rad`` on angles and rates alike and correlation time ``imu_bias_tau_s``).
     Only what the policy sees is noisy: rewards and terminations use the true state.
+    ``motor_target_std_rad``: Gaussian white noise on each motor's position target at every
+    physics step, cut at ``motor_target_clip_rad`` (default the ±0.1 rad of PPO+CPG+mod's
+    residuals: what a residual policy's exploration adds to a CPG gait).
     """
 
     imu_angle_std_rad: float = 0.0
@@ -171,14 +174,29 @@ class NoiseConfig:
     joint_angle_std_rad: float = 0.0
     imu_bias_std_rad: float = 0.0
     imu_bias_tau_s: float = 5.0
+    motor_target_std_rad: float = 0.0
+    motor_target_clip_rad: float = 0.1
 
     def __post_init__(self) -> None:
-        for key in ("imu_angle_std_rad", "imu_rate_std_radps", "joint_angle_std_rad", "imu_bias_std_rad"):
+        for key in ("imu_angle_std_rad", "imu_rate_std_radps", "joint_angle_std_rad", "imu_bias_std_rad",
+                    "motor_target_std_rad"):
             _require(getattr(self, key) >= 0, f"env.noise.{key}", "must be >= 0 (0 turns it off)")
         _require(self.imu_bias_tau_s > 0, "env.noise.imu_bias_tau_s", "must be positive (seconds)")
+        _require(self.motor_target_clip_rad > 0, "env.noise.motor_target_clip_rad",
+                 "must be positive (rad; 0.1 is PPO+CPG+mod's residual bound)")
 
     @property
     def active(self) -> bool:
+        return self.sensor_active or self.motor_active
+
+    @property
+    def motor_active(self) -> bool:
+        """Whether motor targets are noisy."""
+        return self.motor_target_std_rad > 0
+
+    @property
+    def sensor_active(self) -> bool:
+        """Whether the observation is noisy."""
         return any(getattr(self, k) > 0 for k in ("imu_angle_std_rad", "imu_rate_std_radps", "joint_angle_std_rad",
                                                     "imu_bias_std_rad"))
 

@@ -150,8 +150,10 @@ def write_rollout(path: Path, env: LocomotionEnv, act: ActionFn, normalizer: Vec
 def active_perturbations(env_cfg: Any) -> list[str]:
     """Names of the perturbations the trial runs under (sensor noise, randomised physics, a push), for the title."""
     names = []
-    if env_cfg.noise.active:
+    if env_cfg.noise.sensor_active:
         names.append("sensor noise")
+    if env_cfg.noise.motor_active:
+        names.append(f"motor-target noise {env_cfg.noise.motor_target_std_rad:g} rad")
     if env_cfg.randomize.active:
         names.append("randomised physics")
     if env_cfg.push.active:

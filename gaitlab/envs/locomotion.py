@@ -19,7 +19,7 @@ from gymnasium import spaces
 from gaitlab import cpg
 from gaitlab.config import Config, ConfigError
 from gaitlab.envs.actions import cpg_param_bounds, make_action_model
-from gaitlab.envs.noise import ActuationDelay, SensorNoise, draw_randomization
+from gaitlab.envs.noise import ActuationDelay, MotorTargetNoise, SensorNoise, draw_randomization
 from gaitlab.envs.rewards import step_reward
 from gaitlab.sim import disturbances, terrain, world
 from gaitlab.sim.robot import CODE_START_HEIGHT_M, CODE_START_POSE_RAD, MOTOR_NAMES, SPAWN_HEIGHT_M, Laikago, RobotState
@@ -111,7 +111,9 @@ class LocomotionEnv(gym.Env):
         self._energy_j = 0.0
         self._track_energy = evaluation or env_cfg.reward.energy_weight > 0
         # Extensions (off by default; then nothing below draws a random number)
-        self._noise = SensorNoise(env_cfg.noise, self.dt_s * self.action_repeat) if env_cfg.noise.active else None
+        self._noise = (SensorNoise(env_cfg.noise, self.dt_s * self.action_repeat) if env_cfg.noise.sensor_active
+                       else None)
+        self._motor_noise = MotorTargetNoise(env_cfg.noise) if env_cfg.noise.motor_active else None
         self._randomize = env_cfg.randomize if env_cfg.randomize.active else None
         self._payload = (disturbances.Payload(self.client, self.robot.body)
                          if env_cfg.randomize.payload_kg is not None else None)
@@ -166,6 +168,8 @@ class LocomotionEnv(gym.Env):
         reward = progress = angular = penalty = energy = 0.0
         for _ in range(self.action_repeat):
             self._motor_targets[:] = self.actions.targets(action)
+            if self._motor_noise is not None:
+                self._motor_noise(self._motor_targets)
             self.robot.command(self._delay(self._motor_targets))
             if self._push is not None:
                 self._push.apply(self.client, self.robot.body, self._step * self.dt_s)
@@ -260,6 +264,8 @@ class LocomotionEnv(gym.Env):
             self.episode_physics.update(self._push.reset(self.np_random))
         if self._noise is not None:
             self._noise.reset(np.random.default_rng(self.np_random.integers(2**63)))
+        if self._motor_noise is not None:
+            self._motor_noise.reset(np.random.default_rng(self.np_random.integers(2**63)))
 
     def _refresh_latent(self, state: RobotState) -> None:
         if self.latent_source is not None:

@@ -1,4 +1,4 @@
-"""Sensor noise, per-episode physics draws and actuation latency (pure numpy).
+"""Sensor and motor-target noise, per-episode physics draws and actuation latency (pure numpy).
 
 Extensions beyond the thesis (its §5.2 future work). Every one is off by default, and then
 the env draws no random numbers for them, so the thesis setup stays bit-for-bit unchanged.
@@ -42,6 +42,23 @@ class SensorNoise:
             self.bias = self._keep * self.bias + self._fresh * self.rng.standard_normal(4)
             obs[0:4] += self.bias
         obs[0:12] += self._std * self.rng.standard_normal(12)
+
+
+class MotorTargetNoise:
+    """Gaussian white noise on the 8 motor targets, cut at ±``motor_target_clip_rad``."""
+
+    def __init__(self, cfg: NoiseConfig) -> None:
+        self.std = cfg.motor_target_std_rad
+        self.clip = cfg.motor_target_clip_rad
+        self.rng = np.random.default_rng(0)
+
+    def reset(self, rng: np.random.Generator) -> None:
+        """Start an episode with its own stream of noise."""
+        self.rng = rng
+
+    def __call__(self, targets: np.ndarray) -> None:
+        """Add this step's noise to ``targets`` in place."""
+        targets += np.clip(self.std * self.rng.standard_normal(targets.shape), -self.clip, self.clip)
 
 
 def draw_randomization(cfg: RandomizeConfig, rng: np.random.Generator) -> dict[str, float]:

@@ -11,7 +11,7 @@ import pytest
 
 from gaitlab.config import NoiseConfig, load_config
 from gaitlab.envs.locomotion import LocomotionEnv
-from gaitlab.envs.noise import ActuationDelay, SensorNoise
+from gaitlab.envs.noise import ActuationDelay, MotorTargetNoise, SensorNoise
 from gaitlab.learn.evaluate import GRAVITY_MPS2, evaluation_env, perturbation_settings, run_trial
 
 GAIT = np.array([3.0, 0.2, 0.05, 0.3, 0.7, 0.0, 0.7])
@@ -46,6 +46,56 @@ def test_sensor_noise_changes_what_the_policy_sees_and_nothing_else():
     assert np.std(diff[:, 4:12]) == pytest.approx(0.02, rel=0.1)
     np.testing.assert_array_equal(diff[:, 2:4], 0.0)  # rates: no noise configured
     np.testing.assert_array_equal(diff[:, 12:], 0.0)  # the CPG's own state is exact
+
+
+def clipped_normal_std(std: float, clip: float) -> float:
+    """Std of N(0, std^2) cut to [-clip, clip] (the tails sit on the bounds)."""
+    z = clip / std
+    phi = math.exp(-z * z / 2) / math.sqrt(2 * math.pi)
+    inside = math.erf(z / math.sqrt(2))  # P(|N| < z)
+    return std * math.sqrt(inside - 2 * z * phi + (1 - inside) * z * z)
+
+
+def test_motor_target_noise_is_a_clipped_gaussian_on_the_targets_and_leaves_the_cpg_alone():
+    def targets(overrides):
+        env = LocomotionEnv(load_config(["method=cpg", *overrides]))
+        try:
+            env.reset(seed=3, options={"cpg_params": GAIT})
+            action = env.actions.hold_action(GAIT)
+            commanded, params, rewards = [], [], []
+            for _ in range(400):
+                _, reward, terminated, truncated, info = env.step(action)
+                commanded.append(info["motor_targets"])
+                params.append(info["cpg_params"])
+                rewards.append(reward)
+                if terminated or truncated:
+                    break
+            return np.array(commanded), np.array(params), np.array(rewards)
+        finally:
+            env.close()
+
+    clean, clean_params, clean_rewards = targets([])
+    noisy, noisy_params, noisy_rewards = targets(["env.noise.motor_target_std_rad=0.08"])
+    assert len(noisy) == len(clean) == 400
+    diff = noisy - clean  # the CPG runs open loop: the whole difference is the noise
+    np.testing.assert_array_equal(noisy_params, clean_params)
+    assert np.abs(diff).max() == pytest.approx(0.1)  # cut at the residual bound (the default clip)
+    assert np.std(diff) == pytest.approx(clipped_normal_std(0.08, 0.1), rel=0.05)
+    assert abs(np.mean(diff)) < 0.005 and np.mean(np.abs(diff) >= 0.1 - 1e-12) == pytest.approx(0.211, abs=0.02)
+    assert not np.array_equal(noisy_rewards, clean_rewards)  # the robot felt it
+    # a given episode seed repeats its noise
+    again, _, _ = targets(["env.noise.motor_target_std_rad=0.08"])
+    np.testing.assert_array_equal(again, noisy)
+
+
+def test_motor_target_noise_adds_in_place_within_its_clip():
+    noise = MotorTargetNoise(NoiseConfig(motor_target_std_rad=1.0, motor_target_clip_rad=0.05))
+    noise.reset(np.random.default_rng(0))
+    targets = np.full(8, 0.5)
+    noise(targets)
+    assert np.all(np.abs(targets - 0.5) <= 0.05 + 1e-12) and np.count_nonzero(np.isclose(np.abs(targets - 0.5), 0.05)) >= 5
+    with pytest.raises(ValueError, match="env.noise.motor_target_clip_rad"):
+        NoiseConfig(motor_target_std_rad=0.05, motor_target_clip_rad=0.0)
 
 
 def test_imu_bias_drifts_with_the_configured_std_and_correlation_time():
