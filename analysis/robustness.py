@@ -23,7 +23,9 @@ NOMINAL = "nominal"
 def describe(settings: dict[str, Any]) -> str:
     """A short text of the active noise / randomisation / push settings ('none' when clean)."""
     parts = []
-    noise = {k: v for k, v in (settings.get("noise") or {}).items() if k != "imu_bias_tau_s" and v}
+    noise = settings.get("noise") or {}
+    shape_only = {"imu_bias_tau_s"} | ({"motor_target_clip_rad"} if not noise.get("motor_target_std_rad") else set())
+    noise = {k: v for k, v in noise.items() if k not in shape_only and v}
     parts += [f"{k}={v:g}" for k, v in noise.items()]
     randomize = {k: v for k, v in (settings.get("randomize") or {}).items() if k != "payload_offset_m" and v is not None}
     parts += [f"{k}={list(v)}" for k, v in randomize.items()]
@@ -37,6 +39,8 @@ def describe(settings: dict[str, Any]) -> str:
         parts.append(f"v_max_mps={reward['v_max_mps']:g}")
     if settings.get("latent", "live") != "live":
         parts.append(f"latent={settings['latent']}")
+    if settings.get("residuals", "policy") != "policy":
+        parts.append(f"residuals={settings['residuals']}")
     return ", ".join(parts) or "none"
 
 

@@ -30,6 +30,7 @@ START_POSES = ("pattern", "stand")
 EVAL_POLICIES = ("deterministic", "stochastic", "expected")
 EVAL_MODELS = ("best", "final")
 EVAL_LATENTS = ("live", "reset_only", "mean")
+EVAL_RESIDUALS = ("policy", "zero")
 # Keys that change how a training run is executed (speed, logging), not what it learns from:
 # a run may resume under other values, and analysis pools runs that differ in them. One of
 # them moves the numbers all the same: train.update_threads reorders the update's float sums,
@@ -640,9 +641,14 @@ class EvalConfig:
     # first image's latent held for the whole trial) or mean (VecNormalize's running mean of the
     # training latents, i.e. the normalised latent set to 0: no image information at all)
     latent: str = "live"
+    # PPO+CPG+mod's residuals during the trials: policy (as trained) or zero (the CPG part of the
+    # policy's action alone; asks whether the residuals help or break the gait)
+    residuals: str = "policy"
 
     def __post_init__(self) -> None:
         _require(self.episodes > 0, "eval.episodes", f"must be positive, got {self.episodes}")
+        _require(self.residuals in EVAL_RESIDUALS, "eval.residuals",
+                 f"unknown residuals {self.residuals!r}; choose from {EVAL_RESIDUALS}")
         _require(self.seed_base >= 0, "eval.seed_base", "must be >= 0")
         for policy in self.extra_policies:
             _require(policy in EVAL_POLICIES, "eval.extra_policies", f"unknown policy {policy!r}; choose from {EVAL_POLICIES}")

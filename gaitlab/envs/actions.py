@@ -191,9 +191,12 @@ class ModulatedCPGActions(CPGActions):
         motor = super().targets(action)
         return motor + self.residuals(action)
 
+    def zero_residual_action(self) -> np.ndarray:
+        """The 8 residual entries of an action that command no residual."""
+        return np.full(8, 0.5 if self.residual_mapping == "code" else 0.0)
+
     def hold_action(self, params: Optional[np.ndarray]) -> np.ndarray:
-        zero_residual = 0.5 if self.residual_mapping == "code" else 0.0
-        return np.concatenate([super().hold_action(params), np.full(8, zero_residual)])
+        return np.concatenate([super().hold_action(params), self.zero_residual_action()])
 
 
 def make_action_model(method: MethodConfig, cpg_cfg: CPGConfig, dt_s: float) -> ActionModel:

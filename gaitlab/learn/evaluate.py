@@ -236,6 +236,22 @@ class WithoutLatent:
         return self.act(obs)
 
 
+class WithoutResiduals:
+    """``act`` with its 8 residual entries replaced by the ones that command none
+    (``eval.residuals=zero``): PPO+CPG+mod's CPG parameters alone drive the legs."""
+
+    def __init__(self, act: ActionFn, zero_residual_action: np.ndarray) -> None:
+        self.act, self.zero = act, zero_residual_action
+
+    def start_trial(self) -> None:
+        restart_schedule(self.act)
+
+    def __call__(self, obs: np.ndarray) -> np.ndarray:
+        action = np.array(self.act(obs), dtype=np.float64, copy=True)
+        action[..., 7:15] = self.zero
+        return action
+
+
 class TrialRunner:
     """One evaluation env and policy; runs trials by index (in this or a worker process)."""
 
@@ -254,6 +270,8 @@ class TrialRunner:
         self.act = action_fn(model, policy)
         if cfg.eval.latent == "mean":
             self.act = WithoutLatent(self.act, cfg.env.latent_dim)
+        if cfg.eval.residuals == "zero":
+            self.act = WithoutResiduals(self.act, self.env.actions.zero_residual_action())
         self.seed_base = cfg.eval.seed_base
 
     def __call__(self, trial: int):
@@ -350,6 +368,9 @@ def evaluation_env(cfg: Config):
     if cfg.eval.latent != "live" and not env_cfg.vision:
         raise ConfigError(f"eval.latent={cfg.eval.latent}: the run has no vision (env.vision=false), so no latent "
                           f"to hold or blank; use eval.latent=live")
+    if cfg.eval.residuals != "policy" and cfg.method.name != "cpg_mod":
+        raise ConfigError(f"eval.residuals={cfg.eval.residuals}: method {cfg.method.name} has no residuals "
+                          f"(only cpg_mod does); use eval.residuals=policy")
     if cfg.eval.latent == "reset_only":
         env_cfg = dataclasses.replace(env_cfg, latent_every_steps=NEVER)
     if cfg.eval.time_limit_s is not None:
@@ -376,6 +397,7 @@ def perturbation_settings(cfg: Config) -> dict[str, Any]:
     settings: dict[str, Any] = {key: dataclasses.asdict(getattr(env_cfg, key)) for key in ("noise", "randomize", "push")}
     settings["corridor_half_width_m"] = env_cfg.corridor_half_width_m
     settings["latent"] = cfg.eval.latent
+    settings["residuals"] = cfg.eval.residuals
     return settings
 
 

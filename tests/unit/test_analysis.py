@@ -264,6 +264,10 @@ def test_robustness_training_setting_names_reward_terms_so_energy_runs_stay_apar
     assert robustness.describe({"reward": {"energy_weight": 5.0, "v_max_mps": None}}) == "energy_weight=5"
     assert robustness.describe({"noise": {"imu_angle_std_rad": 0.05}, "reward": {"energy_weight": 5.0, "v_max_mps": 1.2}}) \
         == "imu_angle_std_rad=0.05, energy_weight=5, v_max_mps=1.2"
+    # the clip of motor-target noise is a shape: named only with the noise it cuts
+    assert robustness.describe({"noise": {"motor_target_std_rad": 0.0, "motor_target_clip_rad": 0.1}}) == "none"
+    assert robustness.describe({"noise": {"motor_target_std_rad": 0.08, "motor_target_clip_rad": 0.1},
+                                "residuals": "zero"}) == "motor_target_std_rad=0.08, motor_target_clip_rad=0.1, residuals=zero"
 
 
 def test_robustness_rows_keep_a_run_of_an_ablation_row_apart_from_the_default_run_of_its_seed(tmp_path):

@@ -180,3 +180,29 @@ def test_stochastic_sac_trials_differ_by_seed_and_repeat_with_it():
         env.close()
     assert final[0] == final[2] and final[0] != final[1]
     assert frozen[0] == frozen[1]
+
+
+@pytest.mark.parametrize("mapping", ["code", "centred"])
+def test_zero_residuals_keep_the_cpg_part_of_the_action_and_command_no_residual(mapping):
+    from gaitlab.envs.actions import make_action_model
+    from gaitlab.learn.evaluate import WithoutResiduals
+
+    cfg = load_config(["method=cpg_mod", f"method.residual_mapping={mapping}", "eval.residuals=zero"])
+    actions = make_action_model(cfg.method, cfg.cpg, 0.002)
+    raw = np.random.default_rng(0).uniform(-1.0, 1.0, (1, 15))
+    assert np.abs(actions.residuals(raw[0])).max() > 0.01  # the policy's own residuals are not zero
+    wrapped = WithoutResiduals(lambda obs: raw, actions.zero_residual_action())(np.zeros((1, 3)))
+    np.testing.assert_array_equal(wrapped[:, :7], raw[:, :7])
+    np.testing.assert_array_equal(actions.residuals(wrapped[0]), np.zeros(8))
+    assert np.abs(actions.residuals(raw[0])).max() > 0.01  # the caller's action is left alone
+
+
+def test_zero_residuals_of_a_method_without_them_or_an_unknown_mode_is_a_config_error():
+    from gaitlab.config import ConfigError
+    from gaitlab.learn.evaluate import evaluation_env
+
+    with pytest.raises(ConfigError, match="eval.residuals=zero: method cpg has no residuals"):
+        evaluation_env(load_config(["method=cpg", "eval.residuals=zero"]))
+    with pytest.raises(ConfigError, match="eval.residuals"):
+        load_config(["method=cpg_mod", "eval.residuals=halved"])
+    assert evaluation_env(load_config(["method=cpg_mod", "perturb=residuals_zero"])).name == "plain"
