@@ -56,6 +56,8 @@ env:
     joint_angle_std_rad: 0.0
     imu_bias_std_rad: 0.0
     imu_bias_tau_s: 5.0
+    motor_target_std_rad: 0.0
+    motor_target_clip_rad: 0.1
   randomize:
     friction: null
     base_mass_scale: null
@@ -195,7 +197,7 @@ train:
   video_height_px: 180
 eval:
   episodes: 20
-  deterministic: false
+  deterministic: true
   extra_policies: []
   model: best
   seed_base: 1000000
@@ -203,15 +205,15 @@ eval:
   ignore_corridor: false
   n_workers: 1
   noise:
-    imu_angle_std_rad: 0.05
-    imu_rate_std_radps: 0.2
+    imu_angle_std_rad: 0.0
+    imu_rate_std_radps: 0.0
     joint_angle_std_rad: 0.0
     imu_bias_std_rad: 0.0
     imu_bias_tau_s: 5.0
+    motor_target_std_rad: 0.0
+    motor_target_clip_rad: 0.1
   randomize:
-    friction:
-    - 0.4
-    - 1.0
+    friction: null
     base_mass_scale: null
     payload_kg: null
     payload_offset_m: 0.1
@@ -227,8 +229,10 @@ eval:
     - 6.0
     direction_deg: 90.0
   inherit_perturbations: false
-  tag: target
+  tag: residuals_zero
   out_dir: null
+  latent: live
+  residuals: zero
 rollout:
   time_limit_s: null
 bench:
@@ -245,6 +249,10 @@ bench:
   - ppo
   - sac
   - td3
+fork:
+  source: null
+  why: ''
+  adopt: false
 video:
   trial: 0
   format: mp4

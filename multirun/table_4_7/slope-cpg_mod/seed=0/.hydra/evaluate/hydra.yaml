@@ -113,19 +113,19 @@ hydra:
     hydra:
     - hydra.mode=MULTIRUN
     task:
-    - perturb=target
+    - perturb=residuals_zero
     - experiment=robustness
     - run_dir='multirun/table_4_7/slope-cpg_mod/seed=0'
     - eval.episodes=20
-    - eval.deterministic=False
+    - eval.deterministic=True
     - eval.extra_policies=[]
     - eval.n_workers=1
   job:
     name: gaitlab
     chdir: false
-    override_dirname: eval.deterministic=False,eval.episodes=20,eval.extra_policies=[],eval.n_workers=1,experiment=robustness,perturb=target,run_dir='multirun/table_4_7/slope-cpg_mod/seed=0'
-    id: '9'
-    num: 9
+    override_dirname: eval.deterministic=True,eval.episodes=20,eval.extra_policies=[],eval.n_workers=1,experiment=robustness,perturb=residuals_zero,run_dir='multirun/table_4_7/slope-cpg_mod/seed=0'
+    id: '0'
+    num: 0
     config_name: config
     env_set: {}
     env_copy: []
@@ -150,7 +150,7 @@ hydra:
       provider: schema
     output_dir: /work/main/multirun/table_4_7/slope-cpg_mod/seed=0
     choices:
-      perturb: target
+      perturb: residuals_zero
       policy: null
       experiment: robustness
       collect: default

@@ -1,7 +1,7 @@
-- perturb=target
+- perturb=residuals_zero
 - experiment=robustness
 - run_dir='multirun/table_4_7/slope-cpg_mod/seed=0'
 - eval.episodes=20
-- eval.deterministic=False
+- eval.deterministic=True
 - eval.extra_policies=[]
 - eval.n_workers=1

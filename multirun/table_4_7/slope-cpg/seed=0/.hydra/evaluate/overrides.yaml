@@ -1,0 +1,7 @@
+- perturb=motor_noise_008
+- experiment=robustness
+- run_dir='multirun/table_4_7/slope-cpg/seed=0'
+- eval.episodes=20
+- eval.deterministic=True
+- eval.extra_policies=[]
+- eval.n_workers=1
