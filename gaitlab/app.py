@@ -215,5 +215,8 @@ def _hydra_main(dict_cfg: DictConfig) -> None:
 
 def main() -> None:
     """Console entry (``gaitlab`` / ``python -m gaitlab``)."""
+    from gaitlab.runs import code_state
+
+    code_state()  # the commit this process loaded, before a sweep's later jobs could see a newer one
     register_configs()
     _hydra_main()

@@ -6,6 +6,7 @@ pybullet nor torch.
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 import os
@@ -159,19 +160,30 @@ def _command_line() -> list[str]:
     return head + sys.argv[1:]
 
 
+@functools.lru_cache(maxsize=1)
+def code_state() -> tuple[Optional[str], bool]:
+    """(git commit, dirty flag) of the code this process runs: read once, at the first call
+    (``gaitlab.app.main`` makes it at start-up), so a commit made while a long run or a sweep
+    is going does not relabel what the process had already loaded."""
+    commit = _git("rev-parse", "HEAD") or None
+    # tracked results (multirun/, analysis/out/) change as runs train: only code and configs count
+    dirty = bool(_git("status", "--porcelain", "--untracked-files=no", "--", ".",
+                      ":(exclude)multirun", ":(exclude)analysis/out"))
+    return commit, dirty
+
+
 def provenance() -> dict[str, Any]:
-    """Git commit and dirty flag, command line, package versions, host facts."""
+    """Git commit and dirty flag (:func:`code_state`), command line, package versions, host facts."""
     versions = {}
     for name in _PACKAGES:
         try:
             versions[name] = metadata.version(name)
         except metadata.PackageNotFoundError:
             versions[name] = None
+    commit, dirty = code_state()
     return {
-        "git_commit": _git("rev-parse", "HEAD") or None,
-        # tracked results (multirun/, analysis/out/) change as runs train: only code and configs count
-        "git_dirty": bool(_git("status", "--porcelain", "--untracked-files=no", "--", ".",
-                               ":(exclude)multirun", ":(exclude)analysis/out")),
+        "git_commit": commit,
+        "git_dirty": dirty,
         "command": _command_line(),
         "python": sys.version.split()[0],
         "packages": versions,
