@@ -255,7 +255,8 @@ def test_issue_13_training_presets_change_only_what_they_study(experiment, env, 
 
 
 @pytest.mark.parametrize("name", ["imu_noise", "imu_noise_x2", "friction", "friction_low", "payload", "latency",
-                                  "push_15", "push_30", "target", "motor_noise_003", "motor_noise_008"])
+                                  "push_15", "push_30", "target", "motor_noise_003", "motor_noise_008",
+                                  "motor_noise_015"])
 def test_every_robustness_setting_names_itself_and_perturbs_only_the_evaluation(name):
     cfg = load_config(["task=evaluate", f"perturb={name}"])
     assert cfg.eval.tag
