@@ -51,6 +51,13 @@
   variant: gaitlab_env_slope
   seed: [1, 2, 3, 4, 5, 6, 7]
 - issue: 11
+  title: slope screen, PPO+CPG+mod's residuals started at zero with std 0.3 (ablation=residual_start, beyond the thesis; against gaitlab_env_slope)
+  experiment: ablation_slope_screen
+  env: slope
+  method: cpg_mod
+  variant: residual_start
+  seed: [0, 1, 2, 3]
+- issue: 11
   title: slope screen, the bundle to ten seeds
   experiment: ablation_slope_screen
   env: slope

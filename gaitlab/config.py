@@ -471,9 +471,16 @@ class PPOConfig:
     vf_coef: float = 0.5
     max_grad_norm: float = 0.5
     log_std_init: float = 0.0
+    # Beyond the thesis (cpg_mod only): the 8 residual entries of a fresh policy start at the action
+    # that commands no residual (the action head's bias), with this std instead of
+    # exp(log_std_init). null: as SB3 and the thesis's code start them (mean 0, std 1; under the
+    # code's residual mapping that is -0.1 rad on every motor at the mean).
+    residual_std_init: Optional[float] = None
 
     def __post_init__(self) -> None:
         _require(self.n_steps > 0, "ppo.n_steps", f"must be positive, got {self.n_steps}")
+        _require(self.residual_std_init is None or self.residual_std_init > 0, "ppo.residual_std_init",
+                 "must be positive or null (SB3's start)")
         _require(self.batch_size > 1, "ppo.batch_size", f"must be > 1, got {self.batch_size}")
         _require(
             self.batch_size <= self.n_steps,
@@ -850,6 +857,12 @@ class Config:
             self.train.vec_env != "subproc" or self.train.n_envs % self.train.n_workers == 0,
             "train.n_workers",
             f"must divide train.n_envs={self.train.n_envs} (each worker process runs n_envs/n_workers envs)",
+        )
+        _require(
+            self.ppo.residual_std_init is None or (self.method.name == "cpg_mod" and not self.algo.off_policy),
+            "ppo.residual_std_init",
+            f"only PPO with method=cpg_mod has residuals to start (method={self.method.name}, algo={self.algo.name}); "
+            "set it to null",
         )
         _require(
             self.cpg.gamma <= self.sim.frequency_hz,

@@ -167,6 +167,11 @@ class CPGActions(ActionModel):
         return action
 
 
+def zero_residual_action(residual_mapping: str) -> np.ndarray:
+    """The 8 residual entries of a cpg_mod action that command no residual under ``residual_mapping``."""
+    return np.full(8, 0.5 if residual_mapping == "code" else 0.0)
+
+
 class ModulatedCPGActions(CPGActions):
     """``cpg_mod``: the 7 CPG parameters plus 8 residuals in [-residual_rad, residual_rad]."""
 
@@ -193,7 +198,7 @@ class ModulatedCPGActions(CPGActions):
 
     def zero_residual_action(self) -> np.ndarray:
         """The 8 residual entries of an action that command no residual."""
-        return np.full(8, 0.5 if self.residual_mapping == "code" else 0.0)
+        return zero_residual_action(self.residual_mapping)
 
     def hold_action(self, params: Optional[np.ndarray]) -> np.ndarray:
         return np.concatenate([super().hold_action(params), self.zero_residual_action()])

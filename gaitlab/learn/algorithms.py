@@ -6,6 +6,7 @@ everything else in the pipeline (run directory, checkpoints, evaluation) is shar
 
 from __future__ import annotations
 
+import math
 from typing import Union
 
 import numpy as np
@@ -15,6 +16,7 @@ from stable_baselines3.common.noise import NormalActionNoise
 from stable_baselines3.common.vec_env import VecNormalize
 
 from gaitlab.config import Config
+from gaitlab.envs.actions import zero_residual_action
 
 Model = Union[PPO, SAC, TD3]
 ALGORITHM_CLASSES = {"ppo": PPO, "sac": SAC, "td3": TD3}
@@ -31,10 +33,22 @@ def discount(cfg: Config) -> float:
     return cfg.algo.gamma if cfg.algo.off_policy else cfg.ppo.gamma
 
 
+RESIDUAL_ENTRIES = slice(7, 15)  # cpg_mod's action: 7 CPG parameters, then the 8 residuals
+
+
+def start_residuals_at_zero(model: PPO, zero_residual_action: np.ndarray, std: float) -> None:
+    """A fresh cpg_mod policy whose residual entries have mean ``zero_residual_action`` (the
+    action head's bias; its weights are SB3's small orthogonal init, so the mean starts there
+    for every observation) and std ``std`` (``ppo.residual_std_init``)."""
+    with torch.no_grad():
+        model.policy.action_net.bias[RESIDUAL_ENTRIES] = torch.as_tensor(zero_residual_action, dtype=torch.float32)
+        model.policy.log_std[RESIDUAL_ENTRIES] = math.log(std)
+
+
 def build_ppo(cfg: Config, venv: VecNormalize) -> PPO:
     """PPO with the table's hyperparameters (rollout n_steps split over the envs)."""
     ppo = cfg.ppo
-    return PPO(
+    model = PPO(
         "MlpPolicy",
         venv,
         n_steps=ppo.n_steps // cfg.train.n_envs,
@@ -56,6 +70,9 @@ def build_ppo(cfg: Config, venv: VecNormalize) -> PPO:
         device="cpu",
         verbose=0,
     )
+    if ppo.residual_std_init is not None:
+        start_residuals_at_zero(model, zero_residual_action(cfg.method.residual_mapping), ppo.residual_std_init)
+    return model
 
 
 def gradient_steps(cfg: Config) -> int:

@@ -1,0 +1,59 @@
+"""ppo.residual_std_init (beyond the thesis): a fresh cpg_mod policy's residuals start at zero."""
+
+import math
+
+import gymnasium as gym
+import numpy as np
+import pytest
+import torch
+from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+from gaitlab.config import ConfigError, load_config
+from gaitlab.envs.actions import make_action_model
+from gaitlab.learn.algorithms import build_ppo
+
+
+class Blank(gym.Env):
+    """Observations and actions of cpg_mod's sizes, nothing else (no simulator)."""
+
+    def __init__(self) -> None:
+        self.observation_space = gym.spaces.Box(-np.inf, np.inf, (20,), np.float32)
+        self.action_space = gym.spaces.Box(-1.0, 1.0, (15,), np.float32)
+
+    def reset(self, *, seed=None, options=None):
+        super().reset(seed=seed)
+        return np.zeros(20, np.float32), {}
+
+    def step(self, action):
+        return np.zeros(20, np.float32), 0.0, False, False, {}
+
+
+@pytest.mark.parametrize("mapping", ["code", "centred"])
+def test_fresh_residuals_command_about_zero_with_the_configured_std(mapping):
+    cfg = load_config(["method=cpg_mod", f"method.residual_mapping={mapping}", "ppo.residual_std_init=0.3",
+                       "train.n_envs=1", "train.vec_env=dummy", "ppo.n_steps=64", "ppo.batch_size=32"])
+    model = build_ppo(cfg, VecNormalize(DummyVecEnv([Blank])))
+    std = model.policy.log_std.detach().exp().numpy()
+    np.testing.assert_allclose(std[7:], 0.3, rtol=1e-6)
+    np.testing.assert_allclose(std[:7], math.exp(cfg.ppo.log_std_init), rtol=1e-6)  # the CPG entries as before
+    obs = torch.as_tensor(np.random.default_rng(0).normal(size=(64, 20)), dtype=torch.float32)
+    with torch.no_grad():
+        mean = model.policy.get_distribution(obs).distribution.mean.numpy()
+    actions = make_action_model(cfg.method, cfg.cpg, 0.002)
+    residuals = np.array([actions.residuals(row) for row in mean])
+    assert np.abs(residuals).max() < 0.01  # rad, against the ±0.1 the residuals span
+    default = build_ppo(load_config(["method=cpg_mod", f"method.residual_mapping={mapping}", "train.n_envs=1",
+                                     "train.vec_env=dummy", "ppo.n_steps=64", "ppo.batch_size=32"]), VecNormalize(DummyVecEnv([Blank])))
+    with torch.no_grad():
+        default_mean = default.policy.get_distribution(obs).distribution.mean.numpy()
+    start = np.array([actions.residuals(row) for row in default_mean])
+    # SB3's start: mean 0, which under the code's mapping is the -0.1 rad bound on every motor
+    expected = -0.1 if mapping == "code" else 0.0
+    assert np.abs(start - expected).max() < 0.01
+
+
+def test_residual_std_init_needs_ppo_and_cpg_mod():
+    with pytest.raises(ConfigError, match="ppo.residual_std_init: only PPO with method=cpg_mod"):
+        load_config(["method=cpg", "ppo.residual_std_init=0.3"])
+    with pytest.raises(ConfigError, match="ppo.residual_std_init"):
+        load_config(["method=cpg_mod", "ppo.residual_std_init=0"])
