@@ -210,7 +210,7 @@ eval:
     joint_angle_std_rad: 0.0
     imu_bias_std_rad: 0.0
     imu_bias_tau_s: 5.0
-    motor_target_std_rad: 0.08
+    motor_target_std_rad: 0.15
     motor_target_clip_rad: 0.1
   randomize:
     friction: null
@@ -229,9 +229,10 @@ eval:
     - 6.0
     direction_deg: 90.0
   inherit_perturbations: false
-  tag: motor_noise_008
+  tag: motor_noise_015
   out_dir: null
   latent: live
+  residuals: policy
 rollout:
   time_limit_s: null
 bench:

@@ -113,7 +113,7 @@ hydra:
     hydra:
     - hydra.mode=MULTIRUN
     task:
-    - perturb=motor_noise_008
+    - perturb=motor_noise_015
     - experiment=robustness
     - run_dir='multirun/table_4_7/slope-cpg/seed=0'
     - eval.episodes=20
@@ -123,9 +123,9 @@ hydra:
   job:
     name: gaitlab
     chdir: false
-    override_dirname: eval.deterministic=True,eval.episodes=20,eval.extra_policies=[],eval.n_workers=1,experiment=robustness,perturb=motor_noise_008,run_dir='multirun/table_4_7/slope-cpg/seed=0'
-    id: '1'
-    num: 1
+    override_dirname: eval.deterministic=True,eval.episodes=20,eval.extra_policies=[],eval.n_workers=1,experiment=robustness,perturb=motor_noise_015,run_dir='multirun/table_4_7/slope-cpg/seed=0'
+    id: '0'
+    num: 0
     config_name: config
     env_set: {}
     env_copy: []
@@ -150,7 +150,7 @@ hydra:
       provider: schema
     output_dir: /work/main/multirun/table_4_7/slope-cpg/seed=0
     choices:
-      perturb: motor_noise_008
+      perturb: motor_noise_015
       policy: null
       experiment: robustness
       collect: default

@@ -1,4 +1,4 @@
-- perturb=motor_noise_008
+- perturb=motor_noise_015
 - experiment=robustness
 - run_dir='multirun/table_4_7/slope-cpg/seed=0'
 - eval.episodes=20
