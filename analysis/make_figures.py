@@ -486,7 +486,9 @@ def _screen_seed_panels(lines: Sequence[dict[str, Any]], y_label: str, title: st
     fig, axes = plt.subplots(n_rows, n_cols, figsize=(5.2 * n_cols, 3.9 * n_rows), sharex=True, sharey=True,
                              squeeze=False)
     rows = sorted({line["label"] for line in lines if line["role"] == "row"})
-    colors = {"bundle": "black", "gaitlab": "0.5", **{label: plt.get_cmap("tab10")(i % 10) for i, label in enumerate(rows)}}
+    palette = [plt.get_cmap("tab10")(i) for i in range(10) if i != 7]  # tab10's grey is the gaitlab reference's
+    colors = {"bundle": "black", "gaitlab": "0.5",
+              **{label: palette[i % len(palette)] for i, label in enumerate(rows)}}
     handles: dict[str, Any] = {}
     for ax, seed in zip(axes.flat, seeds):
         for line in (line for line in lines if line["seed"] == seed):
