@@ -58,6 +58,13 @@
   variant: residual_start
   seed: [0, 1, 2, 3]
 - issue: 11
+  title: slope screen, PPO+CPG+mod with its residuals switched off (ablation=residual_off, method.residual_rad=0, beyond the thesis; against gaitlab_env_slope)
+  experiment: ablation_slope_screen
+  env: slope
+  method: cpg_mod
+  variant: residual_off
+  seed: [0, 1, 2, 3]
+- issue: 11
   title: slope screen, the bundle to ten seeds
   experiment: ablation_slope_screen
   env: slope

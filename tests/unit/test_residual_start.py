@@ -57,3 +57,20 @@ def test_residual_std_init_needs_ppo_and_cpg_mod():
         load_config(["method=cpg", "ppo.residual_std_init=0.3"])
     with pytest.raises(ConfigError, match="ppo.residual_std_init"):
         load_config(["method=cpg_mod", "ppo.residual_std_init=0"])
+
+
+def test_residual_off_is_gaitlab_slope_reference_whose_residuals_command_nothing():
+    row = load_config(["experiment=ablation_slope_screen", "ablation=residual_off", "method=cpg_mod"])
+    reference = load_config(["experiment=ablation_slope_screen", "ablation=gaitlab_env_slope", "method=cpg_mod"])
+    assert row.variant == "residual_off" and row.method.residual_rad == 0.0
+    assert (row.env, row.sim, row.cpg, row.ppo) == (reference.env, reference.sim, reference.cpg, reference.ppo)
+    off = make_action_model(row.method, row.cpg, 0.002)
+    pure = make_action_model(load_config(["experiment=table_4_7", "method=cpg"]).method, row.cpg, 0.002)
+    assert off.action_dim == 15 and pure.action_dim == 7
+    start = np.array([2.0, 0.1, 0.15, 0.2, 0.7, 0.0, 0.5])  # f, A_h, A_st, A_sw, d, o_h, o_k
+    off.reset(start)
+    pure.reset(start)
+    rng = np.random.default_rng(3)
+    for _ in range(50):  # the same CPG entries, any residual entries: the same motor targets
+        action = rng.uniform(0.0, 1.0, 15)
+        np.testing.assert_array_equal(off.targets(action), pure.targets(action[:7]))
