@@ -1,0 +1,5 @@
+- seed=1
+- ablation=residual_off
+- experiment=ablation_slope_screen
+- train.update_threads=1
+- train.progress_bar=False

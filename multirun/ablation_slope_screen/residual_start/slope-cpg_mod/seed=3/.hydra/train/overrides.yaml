@@ -1,0 +1,5 @@
+- seed=3
+- ablation=residual_start
+- experiment=ablation_slope_screen
+- train.update_threads=1
+- train.progress_bar=False
