@@ -56,13 +56,20 @@
   env: slope
   method: cpg_mod
   variant: residual_start
-  seed: [0, 1, 2, 3]
+  seed: [0, 1, 2, 3, 4, 5, 6, 7]
 - issue: 11
   title: slope screen, PPO+CPG+mod with its residuals switched off (ablation=residual_off, method.residual_rad=0, beyond the thesis; against gaitlab_env_slope)
   experiment: ablation_slope_screen
   env: slope
   method: cpg_mod
   variant: residual_off
+  seed: [0, 1, 2, 3]
+- issue: 11
+  title: slope screen, PPO+CPG+mod's residuals on the centred mapping (ablation=residual_centred_slope, SB3's start noise without its -0.1 rad offset, beyond the thesis; against gaitlab_env_slope)
+  experiment: ablation_slope_screen
+  env: slope
+  method: cpg_mod
+  variant: residual_centred_slope
   seed: [0, 1, 2, 3]
 - issue: 11
   title: slope screen, the bundle to ten seeds

@@ -74,3 +74,33 @@ def test_residual_off_is_gaitlab_slope_reference_whose_residuals_command_nothing
     for _ in range(50):  # the same CPG entries, any residual entries: the same motor targets
         action = rng.uniform(0.0, 1.0, 15)
         np.testing.assert_array_equal(off.targets(action), pure.targets(action[:7]))
+
+
+def _fresh_residual_draws(overrides: list[str]) -> np.ndarray:
+    """Residuals [rad] a freshly built PPO's sampled actions command under the config's mapping."""
+    cfg = load_config(overrides + ["train.n_envs=1", "train.vec_env=dummy", "ppo.n_steps=64", "ppo.batch_size=32"])
+    model = build_ppo(cfg, VecNormalize(DummyVecEnv([Blank])))
+    obs = torch.as_tensor(np.random.default_rng(1).normal(size=(64, 20)), dtype=torch.float32)
+    torch.manual_seed(0)
+    with torch.no_grad():
+        distribution = model.policy.get_distribution(obs)
+        actions = torch.cat([distribution.sample() for _ in range(200)]).numpy()
+    action_model = make_action_model(cfg.method, cfg.cpg, 0.002)
+    return np.array([action_model.residuals(row) for row in actions])
+
+
+def test_residual_centred_slope_keeps_the_start_noise_and_drops_its_offset():
+    base = ["experiment=ablation_slope_screen", "method=cpg_mod"]
+    row = load_config(base + ["ablation=residual_centred_slope"])
+    reference = load_config(base + ["ablation=gaitlab_env_slope"])
+    assert row.variant == "residual_centred_slope" and row.method.residual_mapping == "centred"
+    assert reference.method.residual_mapping == "code"
+    assert (row.env, row.sim, row.cpg, row.ppo) == (reference.env, reference.sim, reference.cpg, reference.ppo)
+    centred = _fresh_residual_draws(base + ["ablation=residual_centred_slope"])
+    code = _fresh_residual_draws(base + ["ablation=gaitlab_env_slope"])
+    # 0.1 clip(N(0, 1), -1, 1): mean 0, std 0.072 rad, 32 % on a bound
+    assert abs(centred.mean()) < 0.002 and abs(centred.std() - 0.072) < 0.003
+    assert abs(np.mean(np.isclose(np.abs(centred), 0.1)) - 0.317) < 0.02
+    # 0.2 clip(N(0, 1), 0, 1) - 0.1: mean -0.037, std 0.080 rad, half the draws on -0.1
+    assert abs(code.mean() + 0.037) < 0.002 and abs(code.std() - 0.080) < 0.003
+    assert abs(np.mean(np.isclose(code, -0.1)) - 0.5) < 0.02
