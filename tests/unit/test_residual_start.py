@@ -28,11 +28,15 @@ class Blank(gym.Env):
         return np.zeros(20, np.float32), 0.0, False, False, {}
 
 
+def _fresh_ppo(overrides: list[str]):
+    """The config of `overrides` and an untrained PPO built from it on Blank (one env, small rollout)."""
+    cfg = load_config(overrides + ["train.n_envs=1", "train.vec_env=dummy", "ppo.n_steps=64", "ppo.batch_size=32"])
+    return cfg, build_ppo(cfg, VecNormalize(DummyVecEnv([Blank])))
+
+
 @pytest.mark.parametrize("mapping", ["code", "centred"])
 def test_fresh_residuals_command_about_zero_with_the_configured_std(mapping):
-    cfg = load_config(["method=cpg_mod", f"method.residual_mapping={mapping}", "ppo.residual_std_init=0.3",
-                       "train.n_envs=1", "train.vec_env=dummy", "ppo.n_steps=64", "ppo.batch_size=32"])
-    model = build_ppo(cfg, VecNormalize(DummyVecEnv([Blank])))
+    cfg, model = _fresh_ppo(["method=cpg_mod", f"method.residual_mapping={mapping}", "ppo.residual_std_init=0.3"])
     std = model.policy.log_std.detach().exp().numpy()
     np.testing.assert_allclose(std[7:], 0.3, rtol=1e-6)
     np.testing.assert_allclose(std[:7], math.exp(cfg.ppo.log_std_init), rtol=1e-6)  # the CPG entries as before
@@ -42,8 +46,7 @@ def test_fresh_residuals_command_about_zero_with_the_configured_std(mapping):
     actions = make_action_model(cfg.method, cfg.cpg, 0.002)
     residuals = np.array([actions.residuals(row) for row in mean])
     assert np.abs(residuals).max() < 0.01  # rad, against the ±0.1 the residuals span
-    default = build_ppo(load_config(["method=cpg_mod", f"method.residual_mapping={mapping}", "train.n_envs=1",
-                                     "train.vec_env=dummy", "ppo.n_steps=64", "ppo.batch_size=32"]), VecNormalize(DummyVecEnv([Blank])))
+    _, default = _fresh_ppo(["method=cpg_mod", f"method.residual_mapping={mapping}"])
     with torch.no_grad():
         default_mean = default.policy.get_distribution(obs).distribution.mean.numpy()
     start = np.array([actions.residuals(row) for row in default_mean])
@@ -78,8 +81,7 @@ def test_residual_off_is_gaitlab_slope_reference_whose_residuals_command_nothing
 
 def _fresh_residual_draws(overrides: list[str]) -> np.ndarray:
     """Residuals [rad] a freshly built PPO's sampled actions command under the config's mapping."""
-    cfg = load_config(overrides + ["train.n_envs=1", "train.vec_env=dummy", "ppo.n_steps=64", "ppo.batch_size=32"])
-    model = build_ppo(cfg, VecNormalize(DummyVecEnv([Blank])))
+    cfg, model = _fresh_ppo(overrides)
     obs = torch.as_tensor(np.random.default_rng(1).normal(size=(64, 20)), dtype=torch.float32)
     torch.manual_seed(0)
     with torch.no_grad():
