@@ -267,12 +267,19 @@ def stood(history: Sequence[dict[str, Any]], time_limit_share: float = STOOD_TIM
     return found
 
 
+def _evaluated_successes(members: Sequence[dict[str, Any]]) -> tuple[int, int]:
+    """(seeds whose own evaluation had at least one trial reach 10 m, seeds evaluated at the screen's budget)."""
+    evaluated = [r for r in members if r["eval_trials"]]
+    return sum(r["eval_successes"] > 0 for r in evaluated), len(evaluated)
+
+
 def seed_summary(rows: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL_SHARE,
                  history: Sequence[dict[str, Any]] = ()) -> list[dict[str, Any]]:
     """Per screen row (the references first): its seeds, how many escaped the fall basin, the two-sided
     Fisher exact p of that count against the bundle's (seeds are the unit), and how often the bundle escaped
     on the row's own seeds (the leave-one-out rows run where it did); the rank p of its mean final x is taken
-    against the bundle's seeds and against gaitlab's defaults' seeds (the "none" row). With the runs' ``history``
+    against the bundle's seeds and against gaitlab's defaults' seeds (the "none" row), and the seeds whose own
+    evaluation had a success are counted and tested against gaitlab's evaluated seeds. With the runs' ``history``
     (:func:`screen_history`) also how many seeds :func:`stood`, with that count's Fisher p."""
     standing = stood(history)
     by_row: dict[str, list[dict[str, Any]]] = {}
@@ -283,6 +290,7 @@ def seed_summary(rows: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL
     bundle = by_row.get(ROLES["bundle"], [])
     gaitlab_x = [r["mean_final_x_m"] for r in by_row.get(ROLES["gaitlab"], [])]
     bundle_escaped = sum(escaped(r, fell_share) for r in bundle)
+    gaitlab_succeeded, gaitlab_evaluated = _evaluated_successes(by_row.get(ROLES["gaitlab"], []))
     summary = []
     for label in labels:
         members = sorted(by_row[label], key=lambda r: r["seed"])
@@ -301,6 +309,11 @@ def seed_summary(rows: Sequence[dict[str, Any]], fell_share: float = ESCAPE_FELL
                         if label != ROLES["gaitlab"] else math.nan, "shared_seeds": shared,
                         "bundle_escaped_on_shared": bundle_escaped_on_shared,
                         "replaying_seeds": sum(r["replays_bundle_until"] > 0 for r in members)})
+        succeeded, evaluated = _evaluated_successes(members)
+        summary[-1].update({"succeeded_seeds": succeeded, "evaluated_seeds": evaluated,
+                            "success_fisher_p_vs_gaitlab": seeds_fisher_p(
+                                succeeded, evaluated, gaitlab_succeeded, gaitlab_evaluated)
+                            if label != ROLES["gaitlab"] and evaluated and gaitlab_evaluated else math.nan})
         if standing:
             stood_count = sum(standing.get((label, r["seed"]), False) for r in members)
             bundle_stood = sum(standing.get((r["row"], r["seed"]), False) for r in bundle)
@@ -314,11 +327,14 @@ def seed_summary_markdown(summary: Sequence[dict[str, Any]], fell_share: float =
     headers = ["Row", "Seeds", "Escaped the fall basin", "Seeds escaped", "Mean final x over seeds [m]",
                "Fisher p vs the bundle", "Rank p (mean final x) vs the bundle", "Rank p (mean final x) vs gaitlab's defaults",
                "Bundle on the same seeds",
-               "Seeds that began as the bundle's run"]
+               "Seeds that began as the bundle's run", "Seeds with an evaluation success",
+               "Fisher p (success) vs gaitlab's defaults"]
     body = [[r["row"], r["seeds"], f"{r['escaped']}/{r['n_seeds']}", r["escaped_seeds"] or "—", fmt(r["mean_final_x_m"]),
              fmt_p(r["fisher_p_vs_bundle"]), fmt_p(r["rank_p_vs_bundle"]), fmt_p(r["rank_p_vs_gaitlab"]),
              f"{r['bundle_escaped_on_shared']}/{r['shared_seeds']}" if r["shared_seeds"] else "—",
-             str(r["replaying_seeds"]) if r["shared_seeds"] else "—"] for r in summary]
+             str(r["replaying_seeds"]) if r["shared_seeds"] else "—",
+             f"{r['succeeded_seeds']}/{r['evaluated_seeds']}" if r["evaluated_seeds"] else "—",
+             fmt_p(r["success_fisher_p_vs_gaitlab"])] for r in summary]
     with_stood = bool(summary) and "stood" in summary[0]
     if with_stood:
         headers += ["Stood", "Fisher p (stood)"]
@@ -336,7 +352,11 @@ def seed_summary_markdown(summary: Sequence[dict[str, Any]], fell_share: float =
             f"fresh draw that escapes at the bundle's rate even if the switch does nothing, and the seeds were chosen "
             f"for the bundle's escape; a switch that acts later (the time limit) replays the bundle's run until it "
             f"first acts (seeds that began as the bundle's run: the per-seed table's last column is above 0), and "
-            f"such a seed counts toward the basin question only if it diverged before the bundle escaped.")
+            f"such a seed counts toward the basin question only if it diverged before the bundle escaped. "
+            f"Seeds with an evaluation success: of the seeds evaluated at the screen's budget (a reference "
+            f"trained longer was evaluated at its own budget and is left out), those whose best model reached "
+            f"10 m in at least one sampled trial; Fisher p: two-sided exact test of that count against gaitlab's "
+            f"defaults' evaluated seeds.")
     if with_stood:
         note += (f" Stood: the seeds that in some {HISTORY_WINDOW_STEPS:,}-step window had at least "
                  f"{100 * STOOD_TIME_LIMIT_SHARE:.0f} % of their training episodes last the time limit "

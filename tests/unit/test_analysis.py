@@ -21,6 +21,7 @@ import yaml
 
 from analysis import (ablation, algorithms, collect, falls, formatting, gaits, make_figures, make_tables, pairs,
                       robustness, slope_screen, training_episodes)
+from gaitlab import runs
 
 REPO = Path(__file__).resolve().parents[2]
 FIXTURE = REPO / "tests" / "fixtures" / "analysis"
@@ -1065,3 +1066,33 @@ def test_run_status_matches_a_cell_that_names_an_ablation_row_to_that_row_only(s
         "ablation_slope_screen/code_env_slope_minus_stand/")
     assert by_cell[("any row", "", 1)]["state"] == "evaluated"  # no variant named: either seed-1 row matches
     assert "| 11 | screen (`ablation=code_env_slope_minus_rates_world`) | cpg_mod | ppo | 0 | not started |" in markdown
+
+
+def test_the_screen_counts_the_seeds_whose_evaluation_reached_10_m_against_gaitlab_s_evaluated_seeds(
+        slope_screen_runs):
+    _screen_seed_1(slope_screen_runs)
+    screen = slope_screen_runs / "ablation_slope_screen"
+    own = {"experiment_name": "ablation_slope_screen", "train.total_timesteps": 4000, "seed": 1,
+           "env.start_pose": "pattern"}
+    _slope_copy(screen / "gaitlab_env_slope" / "slope-cpg_mod" / "seed=1", {**own, "variant": "gaitlab_env_slope"},
+                "1,100,1.0,3000,0.5,False,True\n", timesteps=4000)
+    started = _slope_copy(screen / "residual_start" / "slope-cpg_mod" / "seed=1",
+                          {**own, "variant": "residual_start", "ppo.residual_std_init": 0.3},
+                          "1,100,1.0,3000,0.5,False,True\n", timesteps=4000)
+    trials = runs.load_trials(started)
+    assert not trials["reached_goal"].astype(bool).any() and len(trials) == 3
+    trials.loc[1, "reached_goal"] = True  # one of its three sampled trials reached 10 m
+    trials.to_csv(runs.RunPaths(started).trials, index=False)
+    summary = {r["row"]: r for r in slope_screen.seed_summary(
+        slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000))}
+    gaitlab, started_row = summary[slope_screen.ROLES["gaitlab"]], summary["residual_start"]
+    # gaitlab's seed 0 is Table 4.7's longer run, evaluated at its own budget: only seed 1 counts
+    assert (gaitlab["succeeded_seeds"], gaitlab["evaluated_seeds"]) == (0, 1)
+    assert (started_row["succeeded_seeds"], started_row["evaluated_seeds"]) == (1, 1)
+    # [[1, 0], [0, 1]]: two arrangements with these margins, each of probability 1/2, both as extreme (counting
+    # Table 4.7's unevaluated seed 0 as a failure would give [[1, 0], [0, 2]] and p = 1/3)
+    assert started_row["success_fisher_p_vs_gaitlab"] == pytest.approx(1.0)
+    assert math.isnan(gaitlab["success_fisher_p_vs_gaitlab"])
+    markdown = slope_screen.seed_summary_markdown(list(summary.values()))
+    assert "| Seeds with an evaluation success | Fisher p (success) vs gaitlab's defaults |" in markdown
+    assert markdown.count("| 1/1 | 1.00 |") == 1
