@@ -217,11 +217,18 @@ def _hours_axis(ax: plt.Axes, groups: Sequence[Group]) -> None:
     top.set_xlabel("simulated time [h]")
 
 
+def _of_experiment(group: Group, experiment: str) -> bool:
+    """Whether every run of ``group`` was made by ``experiment=<experiment>`` (not another sweep of its values)."""
+    return all(run.get("experiment_name") == experiment for run in group.runs)
+
+
 def reward_curves(groups: Sequence[Group], table: str, figure: str, path: Path) -> Path:
     """Mean training reward (rollout/ep_rew_mean) over seeds with a min-max band, per method."""
     groups = [g for g in groups if g.table == table]
     if not groups:
         raise Skip(f"no finished {table} runs; produce them with: {collect.TABLES[table].command}")
+    own = [g for g in groups if _of_experiment(g, table)] or list(groups)
+    groups = own + [g for g in groups if g not in own]  # the table's own sweep first, in front and in the legend
     fig, ax = plt.subplots(figsize=(9.5, 4.8))
     plotted = 0
     for index, group in enumerate(groups):
@@ -231,9 +238,12 @@ def reward_curves(groups: Sequence[Group], table: str, figure: str, path: Path) 
         grid, stacked = curves
         style = _line_style(sum(1 for g in groups[:index] if g.key == group.key))
         label = f"{group.label} ({len(stacked)} seed{'s' if len(stacked) > 1 else ''})"
-        ax.plot(grid, stacked.mean(axis=0), color=_color(group), ls=style, lw=1.8, label=label)
+        emphasis = group in own
+        ax.plot(grid, stacked.mean(axis=0), color=_color(group), ls=style, lw=2.2 if emphasis else 1.0,
+                alpha=1.0 if emphasis else 0.55, label=label, zorder=3 if emphasis else 2)
         if len(stacked) > 1:
-            ax.fill_between(grid, stacked.min(axis=0), stacked.max(axis=0), color=_color(group), alpha=0.2, lw=0)
+            ax.fill_between(grid, stacked.min(axis=0), stacked.max(axis=0), color=_color(group),
+                            alpha=0.2 if emphasis else 0.07, lw=0)
         plotted += 1
     if not plotted:
         plt.close(fig)
@@ -242,7 +252,10 @@ def reward_curves(groups: Sequence[Group], table: str, figure: str, path: Path) 
     ax.set_ylabel("mean training episode reward")
     ax.xaxis.set_major_formatter(EngFormatter(sep=""))  # 500k, 2M, 10M
     _hours_axis(ax, groups)
-    ax.legend(title="line: mean over seeds\nband: min-max over seeds", loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    legend_title = "line: mean over seeds\nband: min-max over seeds"
+    if len(own) < len(groups):
+        legend_title += f"\nbold: experiment={table}; thin: other\nexperiments with its env and PPO values"
+    ax.legend(title=legend_title, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     ax.set_title(f"Figure {figure}: training reward, {ENV_WORDS[table]} (Table {table[6]}.{table[8:]} runs)",
                  fontsize=11)
     return _save(fig, path)
