@@ -265,29 +265,40 @@ def reward_curves(groups: Sequence[Group], table: str, figure: str, path: Path) 
 # Figures 4.2 / 4.6 / 4.10: final positions
 
 
+HISTOGRAM_COLUMNS = 4  # panels per row of the final-position figures
+
+
 def final_position_histograms(groups: Sequence[Group], table: str, figure: str, path: Path) -> Path:
     """One histogram per method of the evaluation trials' final x, trials pooled over seeds."""
     groups = [g for g in groups if g.table == table and all(runs.RunPaths(r.root).trials.exists() for r in g.runs)]
     if not groups:
         raise Skip(f"no finished {table} runs; produce them with: {collect.TABLES[table].command}")
+    groups = sorted(groups, key=lambda g: not _of_experiment(g, table))  # the table's own sweep first (stable)
     finals = [pd.concat([run.trials()["final_x_m"] for run in g.runs]).to_numpy() for g in groups]
     goal = float(groups[0].runs[0].get("env.goal_m", 10.0))
     low = min(0.0, math.floor(min(f.min() for f in finals)))
     high = max(goal + 1.0, math.ceil(max(f.max() for f in finals)))
     width = 0.5 if high - low > 4 else (high - low) / 20
     bins = np.arange(low, high + width, width)
-    fig, axes = plt.subplots(1, len(groups), figsize=(4.2 * len(groups), 3.8), sharey=True, squeeze=False)
-    for ax, group, values in zip(axes[0], groups, finals):
+    columns = min(len(groups), HISTOGRAM_COLUMNS)
+    rows = math.ceil(len(groups) / columns)
+    fig, axes = plt.subplots(rows, columns, figsize=(4.2 * columns, 3.4 * rows + 0.6), sharey=True, squeeze=False)
+    for ax in axes.flat[len(groups):]:
+        ax.set_visible(False)
+    for ax, group, values in zip(axes.flat, groups, finals):
         ax.hist(values, bins=bins, color=_color(group), edgecolor="white")
         ax.axvline(goal, color="k", ls="--", lw=1)
         ax.text(goal, 0.98, f" goal {goal:g} m", transform=ax.get_xaxis_transform(), rotation=90,
                 ha="right", va="top", fontsize=9)
-        ax.set_title(f"{group.label}\n{len(values)} trials, {len(group.runs)} seed(s), {group.policy}", fontsize=10)
+        own = "" if _of_experiment(group, table) else " [other sweep]"
+        ax.set_title(f"{group.label}{own}\n{len(values)} trials, {len(group.runs)} seed(s), {group.policy}",
+                     fontsize=10)
         ax.set_xlabel("final position x [m]")
-    axes[0][0].set_ylabel("trials")
+    for row in axes:
+        row[0].set_ylabel("trials")
     axes[0][0].yaxis.set_major_locator(MaxNLocator(integer=True))
     fig.suptitle(f"Figure {figure}: final position of the evaluation trials, {ENV_WORDS[table]}", fontsize=12)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 1 - 0.5 / fig.get_figheight()))  # room for the suptitle
     return _save(fig, path)
 
 
