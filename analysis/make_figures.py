@@ -518,7 +518,9 @@ def _screen_seed_panels(lines: Sequence[dict[str, Any]], y_label: str, title: st
         for line in (line for line in lines if line["seed"] == seed):
             color = colors[line["role"]] if line["role"] != "row" else colors[line["label"]]
             label = line["label"].replace("code_env_slope_minus_", "minus ")
-            (drawn,) = ax.plot(line["x"], line["y"], color=color, lw=2.4 if line["role"] != "row" else 1.6)
+            reference = line["role"] != "row"  # drawn above the rows, which would hide gaitlab's grey
+            (drawn,) = ax.plot(line["x"], line["y"], color=color, lw=2.4 if reference else 1.6,
+                               zorder=3 if reference else 2)
             handles.setdefault(label, drawn)
         if threshold is not None:
             ax.axhline(threshold, color="0.3", ls=":", lw=1)
@@ -536,7 +538,8 @@ def _screen_seed_panels(lines: Sequence[dict[str, Any]], y_label: str, title: st
     fig.suptitle(title)
     fig.legend(list(handles.values()), list(handles), loc="lower center", ncol=min(4, len(handles)), fontsize=8,
                bbox_to_anchor=(0.5, 0.0))
-    fig.tight_layout(rect=(0, 0.04 + 0.025 * math.ceil(len(handles) / 4), 1, 1))
+    legend_inches = 0.35 + 0.18 * math.ceil(len(handles) / 4)
+    fig.tight_layout(rect=(0, legend_inches / fig.get_figheight(), 1, 1))
     return _save(fig, path)
 
 
