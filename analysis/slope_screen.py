@@ -1,10 +1,12 @@
 """The slope env screen (``experiment=ablation_slope_screen``): which switch of code_env_slope matters?
 
 Each screen row is ``ablation=code_env_slope`` with one of its five env switches put back to
-gaitlab's default, trained for a short budget. Its two references are longer runs of the same
-seed cut to that budget: ``ablation_slope/code_env_slope`` (all five switches) and Table 4.7's
-own run (none of them). With a constant learning rate and clip range a run's first N steps do
-not depend on its total budget, so the cut runs are what the references would have done.
+gaitlab's default, trained for a short budget. Its two references are the screen's own
+``code_env_slope`` (all five switches) and ``gaitlab_env_slope`` (none of them) rows of the seed,
+or where the screen has none, a longer run of the same seed cut to that budget
+(``ablation_slope/code_env_slope``, Table 4.7's own run). With a constant learning rate and clip
+range a run's first N steps do not depend on its total budget, so a cut run is what the reference
+would have done; the screen's own row is preferred because it was evaluated at the budget.
 
 The measurement is the training episodes of the budget's last window: how far down the path
 the base got, how often it fell, how often it reached 10 m. "Kept" places a row between the two
@@ -27,13 +29,14 @@ from analysis.training_episodes import slope_training_runs
 from gaitlab import runs
 
 SCREEN_EXPERIMENT = "ablation_slope_screen"
-# (experiment_name, variant) of the references, the full-length sweep's run first: all five switches,
-# and none of them (gaitlab's slope defaults); a seed without a long run has them as screen rows
-BUNDLE = (("ablation_slope", "code_env_slope"), (SCREEN_EXPERIMENT, "code_env_slope"))
+# (experiment_name, variant) of the references: all five switches, and none of them (gaitlab's slope defaults).
+# A seed's own screen row comes first (it was evaluated at the screen's budget); a longer run of the same seed,
+# cut to the budget, stands in where the screen has none (Table 4.7's seed 0, the bundle's seed 0)
+BUNDLE = ((SCREEN_EXPERIMENT, "code_env_slope"), ("ablation_slope", "code_env_slope"))
 # (the screen's own reference is ablation=gaitlab_env_slope: ablation=default there kept env=slope's Table 4.4
 # PPO values where the bundle has Table 4.6's, so its runs are a row of their own, not this reference;
 # screen_groups also rejects any candidate whose PPO hyperparameters differ from the bundle run's)
-GAITLAB = (("table_4_7", "default"), (SCREEN_EXPERIMENT, "gaitlab_env_slope"))
+GAITLAB = ((SCREEN_EXPERIMENT, "gaitlab_env_slope"), ("table_4_7", "default"))
 # screen rows whose variant name alone would mislead
 VARIANT_LABELS = {"default": "default (gaitlab's slope env with Table 4.4's PPO values)"}
 # longer runs that stand in for a screen row on their seed, cut to the budget as the references are:
@@ -230,10 +233,10 @@ def screen_markdown(rows: Sequence[dict[str, Any]]) -> str:
     window = (rows[0]["budget"] - rows[0]["window_from"]) if rows else WINDOW_STEPS
     budget = rows[0]["budget"] if rows else 0
     note = (f"Training episodes (train/monitor.csv) that ended in the last {window:,} of the screen's {budget:,} "
-            f"timesteps; the two references are longer runs of the same seed cut to that budget (a constant "
-            f"learning rate makes their first steps independent of their length), or for a seed without such a run "
-            f"the screen's own code_env_slope and gaitlab_env_slope rows (gaitlab's reference must have the bundle's "
-            f"PPO hyperparameters); code_env_slope_blind's seed 0 is likewise "
+            f"timesteps; the two references are the screen's own code_env_slope and gaitlab_env_slope rows of the "
+            f"seed, or for a seed without them longer runs of the same seed cut to that budget (a constant "
+            f"learning rate makes their first steps independent of their length; gaitlab's reference must have the "
+            f"bundle's PPO hyperparameters); code_env_slope_blind's seed 0 is likewise "
             f"vision_ablation_code_env's run. Kept: mean final x placed from gaitlab's defaults (0) "
             f"to code_env_slope (1), per seed; a row that keeps little names a switch the bundle needs, or, "
             f"the budget being short, one without which it learns later. "

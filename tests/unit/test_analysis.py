@@ -1096,3 +1096,16 @@ def test_the_screen_counts_the_seeds_whose_evaluation_reached_10_m_against_gaitl
     markdown = slope_screen.seed_summary_markdown(list(summary.values()))
     assert "| Seeds with an evaluation success | Fisher p (success) vs gaitlab's defaults |" in markdown
     assert markdown.count("| 1/1 | 1.00 |") == 1
+
+
+def test_a_seed_s_own_screen_reference_row_wins_over_a_longer_run_of_that_seed(slope_screen_runs):
+    own = {"experiment_name": "ablation_slope_screen", "train.total_timesteps": 4000, "env.start_pose": "pattern",
+           "variant": "gaitlab_env_slope"}
+    _slope_copy(slope_screen_runs / "ablation_slope_screen" / "gaitlab_env_slope" / "slope-cpg_mod" / "seed=0", own,
+                "1,100,1.0,3000,0.25,False,True\n", timesteps=4000)
+    rows = slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000)
+    gaitlab = next(r for r in rows if r["row"] == slope_screen.ROLES["gaitlab"])
+    # the screen's row, evaluated at the budget, and not Table 4.7's 10,000-step run cut to it (1.0 and 2.0 m)
+    assert gaitlab["run"] == "ablation_slope_screen/gaitlab_env_slope/slope-cpg_mod/seed=0"
+    assert gaitlab["mean_final_x_m"] == 0.25 and gaitlab["eval_trials"] > 0
+    assert "gaitlab_env_slope" not in {r["row"] for r in rows}  # not also a row of its own
