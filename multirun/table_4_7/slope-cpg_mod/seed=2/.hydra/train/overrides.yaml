@@ -1,0 +1,5 @@
+- method=cpg_mod
+- seed=2
+- experiment=table_4_7
+- train.update_threads=1
+- train.progress_bar=False
