@@ -222,13 +222,19 @@ def _of_experiment(group: Group, experiment: str) -> bool:
     return all(run.get("experiment_name") == experiment for run in group.runs)
 
 
+def _own_experiment_first(groups: Sequence[Group], table: str) -> tuple[list[Group], list[Group]]:
+    """(the groups made by ``experiment=<table>``, all groups with those first); every group counts as the
+    table's own when none was made by that experiment."""
+    own = [g for g in groups if _of_experiment(g, table)] or list(groups)
+    return own, own + [g for g in groups if g not in own]
+
+
 def reward_curves(groups: Sequence[Group], table: str, figure: str, path: Path) -> Path:
     """Mean training reward (rollout/ep_rew_mean) over seeds with a min-max band, per method."""
     groups = [g for g in groups if g.table == table]
     if not groups:
         raise Skip(f"no finished {table} runs; produce them with: {collect.TABLES[table].command}")
-    own = [g for g in groups if _of_experiment(g, table)] or list(groups)
-    groups = own + [g for g in groups if g not in own]  # the table's own sweep first, in front and in the legend
+    own, groups = _own_experiment_first(groups, table)  # the table's own sweep in front and first in the legend
     fig, ax = plt.subplots(figsize=(9.5, 4.8))
     plotted = 0
     for index, group in enumerate(groups):
@@ -273,7 +279,7 @@ def final_position_histograms(groups: Sequence[Group], table: str, figure: str, 
     groups = [g for g in groups if g.table == table and all(runs.RunPaths(r.root).trials.exists() for r in g.runs)]
     if not groups:
         raise Skip(f"no finished {table} runs; produce them with: {collect.TABLES[table].command}")
-    groups = sorted(groups, key=lambda g: not _of_experiment(g, table))  # the table's own sweep first (stable)
+    own, groups = _own_experiment_first(groups, table)
     finals = [pd.concat([run.trials()["final_x_m"] for run in g.runs]).to_numpy() for g in groups]
     goal = float(groups[0].runs[0].get("env.goal_m", 10.0))
     low = min(0.0, math.floor(min(f.min() for f in finals)))
@@ -290,8 +296,8 @@ def final_position_histograms(groups: Sequence[Group], table: str, figure: str, 
         ax.axvline(goal, color="k", ls="--", lw=1)
         ax.text(goal, 0.98, f" goal {goal:g} m", transform=ax.get_xaxis_transform(), rotation=90,
                 ha="right", va="top", fontsize=9)
-        own = "" if _of_experiment(group, table) else " [other sweep]"
-        ax.set_title(f"{group.label}{own}\n{len(values)} trials, {len(group.runs)} seed(s), {group.policy}",
+        marker = "" if group in own else " [other sweep]"
+        ax.set_title(f"{group.label}{marker}\n{len(values)} trials, {len(group.runs)} seed(s), {group.policy}",
                      fontsize=10)
         ax.set_xlabel("final position x [m]")
     for row in axes:
