@@ -1,0 +1,2 @@
+- task=evaluate
+- run_dir='multirun/table_4_7/slope-direct/seed=0'
