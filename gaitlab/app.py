@@ -131,7 +131,7 @@ def run_evaluate(cfg: Config) -> dict[str, float]:
         model_choice = resolve_model_choice(root, run_cfg.eval.model)
         for policy in done:  # an evaluation that died after some policies left their trials without summaries
             kept[policy] = (recorded.get("evaluations") or {}).get(policy) or trials_summary(
-                pd.read_csv(trials_of[policy]), root, policy, model_choice)
+                pd.read_csv(trials_of[policy]), root, policy, model_choice, run_cfg.eval.normalizer)
     if done and not cfg.overwrite:
         if len(done) == len(policies) and unfinished:
             update_meta(root, evaluation=kept[policies[0]], evaluations={**(recorded.get("evaluations") or {}), **kept})

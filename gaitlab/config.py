@@ -28,7 +28,8 @@ ACTION_MAPPINGS = ("clip", "affine")
 RESIDUAL_MAPPINGS = ("code", "centred")
 START_POSES = ("pattern", "stand")
 EVAL_POLICIES = ("deterministic", "stochastic", "expected")
-EVAL_MODELS = ("best", "final")
+EVAL_MODELS = ("best", "final")  # or a checkpoint: its timesteps, e.g. "1867776"
+EVAL_NORMALIZERS = ("own", "final")
 EVAL_LATENTS = ("live", "reset_only", "mean")
 EVAL_RESIDUALS = ("policy", "zero")
 # Keys that change how a training run is executed (speed, logging), not what it learns from:
@@ -621,8 +622,13 @@ class EvalConfig:
     # More evaluations after the main one (eval/), each in eval_<policy>/: deterministic,
     # stochastic, or expected (the mean of the clipped Gaussian action, E[clip(mu + sigma eps)]).
     extra_policies: list[str] = field(default_factory=lambda: ["stochastic", "expected"])
-    # Which policy to evaluate: best (the thesis code's best training reward) or final.
+    # Which policy to evaluate: best (the thesis code's best training reward), final, or the
+    # checkpoint taken at that many timesteps (checkpoints/model_<N>_steps.zip), e.g. 1867776.
     model: str = "best"
+    # The VecNormalize statistics the policy is evaluated with: own (those saved with it) or
+    # final (the run's last, vecnormalize.pkl): the thesis code's runs before its commit d6d5d8d
+    # kept the best policy but saved the statistics only at the end of training (RESULTS.md §3).
+    normalizer: str = "own"
     seed_base: int = 1_000_000
     time_limit_s: Optional[float] = None
     # Run the trials without the run's env.corridor_half_width_m: a trial then ends only by a
@@ -659,7 +665,10 @@ class EvalConfig:
         _require(self.seed_base >= 0, "eval.seed_base", "must be >= 0")
         for policy in self.extra_policies:
             _require(policy in EVAL_POLICIES, "eval.extra_policies", f"unknown policy {policy!r}; choose from {EVAL_POLICIES}")
-        _require(self.model in EVAL_MODELS, "eval.model", f"unknown model {self.model!r}; choose best or final")
+        _require(self.model in EVAL_MODELS or self.model.isdigit(), "eval.model",
+                 f"unknown model {self.model!r}; choose best, final or a checkpoint's timesteps (e.g. 1867776)")
+        _require(self.normalizer in EVAL_NORMALIZERS, "eval.normalizer",
+                 f"unknown normalizer {self.normalizer!r}; choose from {EVAL_NORMALIZERS}")
         _require(self.n_workers > 0, "eval.n_workers", "must be positive (trials run in that many processes)")
         _require(self.latent in EVAL_LATENTS, "eval.latent", f"unknown latent {self.latent!r}; choose from {EVAL_LATENTS}")
         if self.tag is not None:

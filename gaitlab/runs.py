@@ -86,9 +86,12 @@ class RunPaths:
         return self.root / "best_vecnormalize.pkl"
 
     def policy_files(self, which: str) -> tuple[Path, Path]:
-        """(model zip, VecNormalize pickle) of the ``best`` or ``final`` policy."""
+        """(model zip, VecNormalize pickle) of the ``best`` or ``final`` policy, or of the
+        checkpoint taken at ``which`` timesteps (a string of digits)."""
         if which == "best":
             return self.best_model, self.best_vecnormalize
+        if which.isdigit():
+            return self.checkpoint(int(which))
         return self.model, self.vecnormalize
 
     def eval_dir(self, policy: Optional[str] = None) -> Path:
@@ -129,20 +132,20 @@ def mark_done(root: Path | str) -> None:
     RunPaths(Path(root)).done.write_text(datetime.now(timezone.utc).isoformat() + "\n")
 
 
-def latest_checkpoint(root: Path | str) -> Optional[tuple[int, Path, Path]]:
-    """(timesteps, model, vecnormalize) of the newest complete checkpoint, or None."""
+def checkpoint_steps(root: Path | str) -> list[int]:
+    """The timesteps of the run's complete checkpoints (model and VecNormalize), ascending."""
     paths = RunPaths(Path(root))
     if not paths.checkpoints.is_dir():
-        return None
-    found = []
-    for entry in paths.checkpoints.iterdir():
-        match = _CHECKPOINT.match(entry.name)
-        if match:
-            steps = int(match.group(1))
-            model, vecnorm = paths.checkpoint(steps)
-            if vecnorm.exists():
-                found.append((steps, model, vecnorm))
-    return max(found) if found else None
+        return []
+    matches = (_CHECKPOINT.match(entry.name) for entry in paths.checkpoints.iterdir())
+    steps = (int(match.group(1)) for match in matches if match)
+    return sorted(n for n in steps if paths.checkpoint(n)[1].exists())
+
+
+def latest_checkpoint(root: Path | str) -> Optional[tuple[int, Path, Path]]:
+    """(timesteps, model, vecnormalize) of the newest complete checkpoint, or None."""
+    steps = checkpoint_steps(root)
+    return (steps[-1], *RunPaths(Path(root)).checkpoint(steps[-1])) if steps else None
 
 
 def _git(*args: str) -> str:

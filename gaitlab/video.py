@@ -171,7 +171,7 @@ def record(cfg: Config, root: Path) -> dict[str, Any]:
         limit = min(limit, cfg.video.max_seconds)
     run_cfg = dataclasses.replace(run_cfg, env=dataclasses.replace(env_cfg, eval_time_limit_s=limit))
     model_choice = resolve_model_choice(root, cfg.eval.model)
-    model, normalizer = load_policy(root, model_choice)
+    model, normalizer = load_policy(root, model_choice, cfg.eval.normalizer)
     from gaitlab.learn.train import latent_source_for
 
     env = LocomotionEnv(run_cfg, latent_source=latent_source_for(run_cfg), evaluation=True, render_robot=True)

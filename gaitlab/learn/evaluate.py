@@ -32,7 +32,7 @@ from gaitlab import cpg
 from gaitlab.config import Config, ConfigError, complete_saved_config, to_config
 from gaitlab.envs.locomotion import LocomotionEnv
 from gaitlab.learn.algorithms import Model, algorithm_class
-from gaitlab.runs import TRIAL_COLUMNS, RunPaths, read_meta, summarize_trials
+from gaitlab.runs import TRIAL_COLUMNS, RunPaths, checkpoint_steps, read_meta, summarize_trials
 from gaitlab.sim.robot import MOTOR_NAMES
 
 log = logging.getLogger(__name__)
@@ -62,14 +62,23 @@ def resolve_model_choice(root: Path, which: str) -> str:
     paths = RunPaths(root)
     if which == "best" and not (paths.best_model.exists() and paths.best_vecnormalize.exists()):
         return "final"
+    if which.isdigit() and not all(path.exists() for path in paths.checkpoint(int(which))):
+        kept = checkpoint_steps(root)
+        raise ConfigError(
+            f"eval.model={which}: {root} has no checkpoint at {which} timesteps (model and vecnormalize); "
+            f"its checkpoints/ holds {', '.join(map(str, kept)) or 'none'} (git show restores a committed one)"
+        )
     return which
 
 
-def load_policy(root: Path, which: str = "final") -> tuple[Model, VecNormalize]:
-    """The ``best`` or ``final`` policy of a trained run and its observation normaliser."""
+def load_policy(root: Path, which: str = "final", normalizer: str = "own") -> tuple[Model, VecNormalize]:
+    """The ``best``, ``final`` or checkpoint policy of a trained run and its observation
+    normaliser: the one saved with it (``own``) or the run's last (``final``)."""
     paths = RunPaths(root)
     algorithm = algorithm_class(load_run_config(root).algo.name)
     model_path, vecnorm_path = paths.policy_files(which)
+    if normalizer == "final":
+        vecnorm_path = paths.vecnormalize
     for path in (model_path, vecnorm_path):
         if not path.exists():
             raise ConfigError(
@@ -259,7 +268,7 @@ class TrialRunner:
         torch.set_num_threads(1)
         from gaitlab.learn.train import latent_source_for
 
-        model, self.normalizer = load_policy(root, model_choice)
+        model, self.normalizer = load_policy(root, model_choice, cfg.eval.normalizer)
         self.env = LocomotionEnv(cfg, latent_source=latent_source_for(cfg), evaluation=True)
         if self.env.observation_space.shape != model.observation_space.shape:
             self.env.close()
@@ -342,20 +351,29 @@ def evaluate_policy(cfg: Config, root: Path, policy: str, out_dir: Path) -> dict
     trials = pd.DataFrame(rows, columns=[*TRIAL_COLUMNS, *extra])
     trials.to_csv(out_dir / "trials.csv", index=False)
     _trace_frame(results[best][1]).to_csv(out_dir / "trace.csv", index=False, float_format="%.6g")
-    return trials_summary(trials, root, policy, model_choice)
+    return trials_summary(trials, root, policy, model_choice, cfg.eval.normalizer)
 
 
-def trials_summary(trials: pd.DataFrame, root: Path, policy: str, model_choice: str) -> dict[str, Any]:
+def model_timesteps(meta: dict[str, Any], model_choice: str) -> Optional[int]:
+    """The timesteps the ``best``, ``final`` or checkpoint policy had been trained for."""
+    if model_choice == "best":
+        return (meta.get("best_model") or {}).get("timesteps")
+    return int(model_choice) if model_choice.isdigit() else meta.get("timesteps_done")
+
+
+def trials_summary(trials: pd.DataFrame, root: Path, policy: str, model_choice: str,
+                   normalizer: str = "own") -> dict[str, Any]:
     """The summary meta.json keeps of one policy's evaluation, from its trials."""
     summary: dict[str, Any] = summarize_trials(trials)
-    meta = read_meta(root)
     summary.update(
         policy=policy,
         deterministic=policy == "deterministic",
         model=model_choice,
-        model_timesteps=(meta.get("best_model") or {}).get("timesteps") if model_choice == "best" else meta.get("timesteps_done"),
+        model_timesteps=model_timesteps(read_meta(root), model_choice),
         mean_abs_final_y_m=float(trials["final_y_m"].abs().mean()),
     )
+    if normalizer != "own":  # the statistics the policy was evaluated with, when not its own
+        summary["normalizer"] = normalizer
     return summary
 
 

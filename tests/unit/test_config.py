@@ -74,6 +74,8 @@ def test_command_line_config_error_exits_nonzero_with_one_message():
         ("cpg.init_ranges=[[5.0,1.5],[0.1,0.5],[0.01,0.2],[0.3,0.7],[0.3,0.7],[0,0],[0.7,0.7]]", "cpg.init_ranges"),
         ("eval.extra_policies=[greedy]", "eval.extra_policies"),
         ("eval.model=last", "eval.model"),
+        ("eval.model=-5", "eval.model"),
+        ("eval.normalizer=best", "eval.normalizer"),
     ],
 )
 def test_issue_10_switches_reject_bad_values_by_name(override, key):

@@ -206,3 +206,45 @@ def test_zero_residuals_of_a_method_without_them_or_an_unknown_mode_is_a_config_
     with pytest.raises(ConfigError, match="eval.residuals"):
         load_config(["method=cpg_mod", "eval.residuals=halved"])
     assert evaluation_env(load_config(["method=cpg_mod", "perturb=residuals_zero"])).name == "plain"
+
+
+def _saved_normalizer(path, mean: float) -> None:
+    import gymnasium as gym
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    normalizer = VecNormalize(DummyVecEnv([lambda: gym.make("Pendulum-v1")]))
+    normalizer.obs_rms.mean[:] = mean
+    path.parent.mkdir(parents=True, exist_ok=True)
+    normalizer.save(str(path))
+
+
+def test_a_checkpoint_policy_loads_with_its_own_or_the_runs_final_statistics(tmp_path):
+    # eval.model=<timesteps> names checkpoints/model_<N>_steps.zip; eval.normalizer=final pairs it with
+    # vecnormalize.pkl, as the thesis code's early runs paired their best policy with the last statistics
+    import gymnasium as gym
+    from stable_baselines3 import PPO
+
+    from gaitlab.config import ConfigError
+    from gaitlab.learn.evaluate import load_policy, model_timesteps, resolve_model_choice
+    from gaitlab.runs import RunPaths, checkpoint_steps
+
+    (tmp_path / "config.yaml").write_text("seed: 0\n")
+    paths = RunPaths(tmp_path)
+    model_path, vecnorm_path = paths.checkpoint(4096)
+    model_path.parent.mkdir(parents=True)
+    PPO("MlpPolicy", gym.make("Pendulum-v1"), n_steps=64, batch_size=64, device="cpu").save(str(model_path))
+    _saved_normalizer(vecnorm_path, 1.0)
+    _saved_normalizer(paths.vecnormalize, 2.0)
+    (paths.checkpoints / "model_8192_steps.zip").write_bytes(model_path.read_bytes())  # no statistics: incomplete
+
+    assert checkpoint_steps(tmp_path) == [4096]
+    assert resolve_model_choice(tmp_path, "4096") == "4096"
+    _, own = load_policy(tmp_path, "4096")
+    _, final = load_policy(tmp_path, "4096", "final")
+    assert own.obs_rms.mean == pytest.approx([1.0, 1.0, 1.0]) and final.obs_rms.mean == pytest.approx([2.0, 2.0, 2.0])
+    assert own.training is False and final.norm_reward is False
+    with pytest.raises(ConfigError, match=r"eval\.model=8192: .* holds 4096"):
+        resolve_model_choice(tmp_path, "8192")
+    assert model_timesteps({"timesteps_done": 5_013_504}, "4096") == 4096
+    assert model_timesteps({"timesteps_done": 5_013_504, "best_model": {"timesteps": 4_571_136}}, "best") == 4_571_136
+    assert model_timesteps({"timesteps_done": 5_013_504}, "final") == 5_013_504
