@@ -452,8 +452,9 @@ def format_summary(summary: dict[str, Any]) -> str:
     goal = "N/A" if math.isnan(summary["mean_goal_time_s"]) else f"{summary['mean_goal_time_s']:.2f}"
     policy = summary.get("policy") or ("deterministic" if summary.get("deterministic", True) else "stochastic")
     model = summary.get("model", "final")
+    statistics = f", {summary['normalizer']} statistics" if summary.get("normalizer") else ""
     return (
         f"mean final pose [m] {summary['mean_final_x_m']:.2f} | mean goal time [s] {goal} | "
         f"success rate {100 * summary['success_rate']:.0f}% ({summary['trials']} trials, {policy} policy, "
-        f"{model} model)"
+        f"{model} model{statistics})"
     )

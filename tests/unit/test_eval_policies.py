@@ -248,3 +248,12 @@ def test_a_checkpoint_policy_loads_with_its_own_or_the_runs_final_statistics(tmp
     assert model_timesteps({"timesteps_done": 5_013_504}, "4096") == 4096
     assert model_timesteps({"timesteps_done": 5_013_504, "best_model": {"timesteps": 4_571_136}}, "best") == 4_571_136
     assert model_timesteps({"timesteps_done": 5_013_504}, "final") == 5_013_504
+
+
+def test_summary_line_names_the_statistics_only_when_they_are_not_the_policys_own():
+    from gaitlab.learn.evaluate import format_summary
+
+    row = {"mean_final_x_m": 1.49, "mean_goal_time_s": float("nan"), "success_rate": 0.0, "trials": 50,
+           "policy": "deterministic", "model": "best"}
+    assert format_summary(row).endswith("(50 trials, deterministic policy, best model)")
+    assert format_summary({**row, "normalizer": "final"}).endswith("best model, final statistics)")
