@@ -203,6 +203,7 @@ eval:
   - stochastic
   - expected
   model: best
+  normalizer: own
   seed_base: 1000000
   time_limit_s: null
   ignore_corridor: false
