@@ -39,6 +39,11 @@ _CHECKPOINT = re.compile(r"^model_(\d+)_steps\.zip$")
 _PACKAGES = ("gaitlab", "torch", "pybullet", "stable-baselines3", "gymnasium", "hydra-core", "numpy")
 
 
+def checkpoint_choice(which: str) -> Optional[int]:
+    """The timesteps an ``eval.model`` value names when it is a checkpoint (a string of digits), else None."""
+    return int(which) if which.isdigit() else None
+
+
 @dataclass(frozen=True)
 class RunPaths:
     """Where each file of one run lives."""
@@ -90,9 +95,8 @@ class RunPaths:
         checkpoint taken at ``which`` timesteps (a string of digits)."""
         if which == "best":
             return self.best_model, self.best_vecnormalize
-        if which.isdigit():
-            return self.checkpoint(int(which))
-        return self.model, self.vecnormalize
+        steps = checkpoint_choice(which)
+        return self.checkpoint(steps) if steps is not None else (self.model, self.vecnormalize)
 
     def eval_dir(self, policy: Optional[str] = None) -> Path:
         """``eval/`` (the main evaluation) or ``eval_<policy>/`` (an extra one)."""

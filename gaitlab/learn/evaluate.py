@@ -32,7 +32,7 @@ from gaitlab import cpg
 from gaitlab.config import Config, ConfigError, complete_saved_config, to_config
 from gaitlab.envs.locomotion import LocomotionEnv
 from gaitlab.learn.algorithms import Model, algorithm_class
-from gaitlab.runs import TRIAL_COLUMNS, RunPaths, checkpoint_steps, read_meta, summarize_trials
+from gaitlab.runs import TRIAL_COLUMNS, RunPaths, checkpoint_choice, checkpoint_steps, read_meta, summarize_trials
 from gaitlab.sim.robot import MOTOR_NAMES
 
 log = logging.getLogger(__name__)
@@ -62,7 +62,8 @@ def resolve_model_choice(root: Path, which: str) -> str:
     paths = RunPaths(root)
     if which == "best" and not (paths.best_model.exists() and paths.best_vecnormalize.exists()):
         return "final"
-    if which.isdigit() and not all(path.exists() for path in paths.checkpoint(int(which))):
+    steps = checkpoint_choice(which)
+    if steps is not None and not all(path.exists() for path in paths.checkpoint(steps)):
         kept = checkpoint_steps(root)
         raise ConfigError(
             f"eval.model={which}: {root} has no checkpoint at {which} timesteps (model and vecnormalize); "
@@ -358,7 +359,8 @@ def model_timesteps(meta: dict[str, Any], model_choice: str) -> Optional[int]:
     """The timesteps the ``best``, ``final`` or checkpoint policy had been trained for."""
     if model_choice == "best":
         return (meta.get("best_model") or {}).get("timesteps")
-    return int(model_choice) if model_choice.isdigit() else meta.get("timesteps_done")
+    steps = checkpoint_choice(model_choice)
+    return steps if steps is not None else meta.get("timesteps_done")
 
 
 def trials_summary(trials: pd.DataFrame, root: Path, policy: str, model_choice: str,
