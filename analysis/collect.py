@@ -102,7 +102,7 @@ THESIS_3_2 = (
 # training; everything outside ``vae`` for a VAE run). Everything else must agree.
 IGNORED_KEYS = (
     "seed", "run_dir", "experiment_name", "variant", "overwrite", "algo.dir_suffix", *EXECUTION_ONLY_KEYS,
-    # how a run was evaluated is compared as eval.policy and eval.model (see comparable_config)
+    # how a run was evaluated is compared as eval.policy, eval.model and eval.normalizer (see comparable_config)
     "eval.deterministic", "eval.extra_policies", "eval.n_workers", "eval.out_dir", "eval.tag",
     "vae.out_dir", "vae.export_dir", "vae.progress_bar", "collect.progress_bar",
 )
@@ -171,6 +171,12 @@ class Run:
         return str(self.summary.get("model") or "final")
 
     @property
+    def normalizer(self) -> str:
+        """Which VecNormalize statistics the policy was evaluated with: its own (saved with it)
+        or the run's final ones (``eval.normalizer=final``, recorded in the summary)."""
+        return str(self.summary.get("normalizer") or "own")
+
+    @property
     def name(self) -> str:
         """Path relative to the root it was found under (stable across machines), and the
         extra evaluation's directory when this is one."""
@@ -222,6 +228,7 @@ def comparable_config(run: Run, ignore_sections: Sequence[str] = ()) -> dict[str
     flat = _flatten(run.config)
     flat["eval.policy"] = run.policy  # a re-evaluation may differ from config.yaml
     flat["eval.model"] = run.model
+    flat["eval.normalizer"] = run.normalizer
     ignored_sections = IGNORED_SECTIONS.get(run.task, ())
     if run.algo == "ppo":  # PPO reads its hyperparameters from ``ppo``; nothing in ``algo`` but the name
         ignored_sections = (*ignored_sections, "algo")

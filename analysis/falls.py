@@ -4,7 +4,10 @@ Each failed trial (``reached_goal`` false in trials.csv) is placed by the base's
 (``final_x_m``) against the terrain changes of the path it walked: within ``margin_m`` of a
 platform->ramp change it ended at a *ramp start*, within ``margin_m`` of a ramp->platform change
 at a *ramp end* (either side of the change, the nearer change deciding), else in the *ramp
-middle*, on a *platform*, or on the *start pad* (before the first ramp).
+middle*, on a *platform*, or on the *start pad* (before the first ramp). How it ended is counted
+beside: it fell (trials.csv's ``fell``), or it *left the path*: it did not fall and its final |y|
+is past ``env.corridor_half_width_m`` (the slope path's edge), which ends a trial; the rest ran
+out of time or walked backwards.
 
 The path is regenerated exactly: ``LocomotionEnv.reset(seed)`` seeds gymnasium's RNG with the
 trial's seed (trials.csv's ``seed``) and draws the path from it first (``terrain.slope_path``,
@@ -39,6 +42,7 @@ PLACES = (START_PAD, RAMP_START, RAMP_MIDDLE, RAMP_END, PLATFORM)
 UNPLACED = "unplaced"
 TRACE_X_TOLERANCE_M = 1e-4  # trace.csv keeps 6 significant digits: steps this close to a change may read either kind
 TRACE_MATCH_TOLERANCE = 1e-3  # |x| [m] and |t| [s] between a trial's end and the trace's last step
+OFF_PATH_TOLERANCE_M = 1e-4  # trials.csv keeps final_y_m to 0.1 mm
 
 
 @dataclass(frozen=True)
@@ -125,6 +129,24 @@ class RunPlaces:
     places: list[str]  # one per failed trial, in trial order
     fell: int  # failed trials that ended in a fall (trials.csv's fell)
     checked: Optional[bool]  # the recorded trace agreed with the regenerated path (None: no trace to check)
+    off_path: int = 0  # failed trials that did not fall and ended beyond the corridor (they left the path)
+
+
+def corridor_of(run: Run) -> Optional[float]:
+    """The half-width [m] beyond which the run's evaluation trials ended (None: no corridor ended them)."""
+    if run.get("eval.ignore_corridor", False):
+        return None
+    half_width = run.get("env.corridor_half_width_m")
+    return None if half_width is None else float(half_width)
+
+
+def left_the_path(failed: pd.DataFrame, half_width_m: Optional[float]) -> int:
+    """Failed trials that did not fall and ended beyond the corridor: the env ends a trial the step
+    |y| passes ``half_width_m``, so its final |y| is past it (trials.csv rounds to 0.1 mm)."""
+    if half_width_m is None or failed.empty:
+        return 0
+    beyond = failed["final_y_m"].abs() >= half_width_m - OFF_PATH_TOLERANCE_M
+    return int((beyond & ~failed["fell"].astype(bool)).sum())
 
 
 def run_places(run: Run, margin_m: float = FALL_MARGIN_M) -> RunPlaces:
@@ -141,14 +163,16 @@ def run_places(run: Run, margin_m: float = FALL_MARGIN_M) -> RunPlaces:
     if traced is not None:
         checked = path_matches_trace(regenerated_path(terrain_cfg, trials.at[traced, "seed"]), trace)
     fell = int(failed["fell"].astype(bool).sum())
+    off_path = left_the_path(failed, corridor_of(run))
     if checked is False:
         print(f"analysis: {run.name}: the recorded trace disagrees with the slope path regenerated from its seed; "
               f"placing only the traced trial", file=sys.stderr)
         own = place_of(float(trace["x_m"].iloc[-1]), trace_changes(trace), margin_m)
-        return RunPlaces(len(trials), [own if index == traced else UNPLACED for index in failed.index], fell, checked)
+        return RunPlaces(len(trials), [own if index == traced else UNPLACED for index in failed.index], fell, checked,
+                         off_path)
     places = [place_of(float(row.final_x_m), path_changes(regenerated_path(terrain_cfg, row.seed)), margin_m)
               for row in failed.itertuples()]
-    return RunPlaces(len(trials), places, fell, checked)
+    return RunPlaces(len(trials), places, fell, checked, off_path)
 
 
 def falls_row(group: Group, margin_m: float = FALL_MARGIN_M) -> dict[str, Any]:
@@ -160,7 +184,7 @@ def falls_row(group: Group, margin_m: float = FALL_MARGIN_M) -> dict[str, Any]:
         "table": group.table, "method": group.key, "algo": group.algo, "label": group.label, "split": group.split,
         "policy": group.policy, "model": group.model, "seeds": seeds_text(group.seeds), "n_seeds": len(group.runs),
         "trials": sum(one.trials for one in placed), "failed": failed,
-        "fell": sum(one.fell for one in placed), "margin_m": margin_m,
+        "fell": sum(one.fell for one in placed), "off_path": sum(one.off_path for one in placed), "margin_m": margin_m,
     }
     for place in (*PLACES, UNPLACED):
         count = places.count(place)
@@ -190,15 +214,18 @@ def _count(row: dict[str, Any], column: str) -> str:
 
 def falls_markdown(rows: Sequence[dict[str, Any]]) -> str:
     """Markdown of the falls-by-terrain table."""
-    headers = ["Table", "Method", "Eval policy", "Seeds", "Trials", "Failed (fell)",
+    headers = ["Table", "Method", "Eval policy", "Seeds", "Trials", "Failed (fell / left the path)",
                *(place.capitalize() for place in PLACES), "Unplaced"]
     columns = [place.replace(" ", "_") for place in (*PLACES, UNPLACED)]
     body = [[r["table"], r["label"], f"{r['policy']}, {r['model']} model", r["seeds"], str(r["trials"]),
-             f"{r['failed']} ({r['fell']})", *(_count(r, column) for column in columns)] for r in rows]
+             f"{r['failed']} ({r['fell']} / {r['off_path']})", *(_count(r, column) for column in columns)]
+            for r in rows]
     margin = rows[0]["margin_m"] if rows else FALL_MARGIN_M
     checked, disagreeing = sum(r["traces_checked"] for r in rows), sum(r["traces_disagreeing"] for r in rows)
     note = (
-        f"Failed trials (reached_goal false; in brackets those that fell) of every slope evaluation, seeds pooled, "
+        f"Failed trials (reached_goal false; in brackets those that fell, and those that left the path: did not "
+        f"fall and ended beyond env.corridor_half_width_m, the path's edge, which ends a trial) of every slope "
+        f"evaluation, seeds pooled, "
         f"placed by the base's final x (trials.csv's final_x_m) on the path the trial walked: ramp start / ramp end "
         f"within {margin:g} m (either side) of a platform->ramp / ramp->platform change, the nearer change deciding; "
         f"else ramp middle, platform, or start pad (before the first ramp). Percentages are of the failed trials. "
@@ -213,4 +240,5 @@ def falls_markdown(rows: Sequence[dict[str, Any]]) -> str:
                         note + "."])
 
 
-__all__ = ["FALL_MARGIN_M", "PLACES", "falls_markdown", "falls_rows", "place_of", "run_places"]
+__all__ = ["FALL_MARGIN_M", "PLACES", "corridor_of", "falls_markdown", "falls_rows", "left_the_path", "place_of",
+           "run_places"]

@@ -31,8 +31,9 @@ from matplotlib.ticker import EngFormatter, MaxNLocator  # noqa: E402
 if __package__ in (None, ""):  # run as a script: make `analysis` importable
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from analysis import ablation, collect, slope_screen  # noqa: E402
+from analysis import ablation, collect, slope_screen, vision  # noqa: E402
 from analysis.collect import Group, Run  # noqa: E402
+from analysis.formatting import fmt_p, seeds_text  # noqa: E402
 from gaitlab import cpg  # noqa: E402  (pure numpy, no simulator: allowed in analysis/, DESIGN §1)
 from gaitlab import runs  # noqa: E402
 
@@ -471,6 +472,51 @@ def algorithm_curves(groups: Sequence[Group], path: Path) -> Path:
 
 
 # ------------------------------------------------------------------------------------------
+# Vision against blind (issue 11)
+
+POLICY_COLORS = {"deterministic": "tab:blue", "expected": "tab:orange", "stochastic": "tab:green"}
+NO_BLIND_RUNS = ("no blind run beside a seeing run of the same config; produce them with: "
+                 "python -m gaitlab --multirun experiment=vision_ablation seed=0,1,2")
+
+
+def vision_scatter(groups: Sequence[Group], path: Path) -> Path:
+    """Per path, the seeing policy's final x against the blind one's (each side's seeds averaged),
+    a panel per blind/seeing pair and a colour per evaluation policy: above the diagonal seeing got farther."""
+    panels: dict[tuple[str, str, str], list[tuple[Group, Group]]] = {}
+    for blind, seeing in vision.vision_pairs(groups):
+        key = (blind.table, vision.short_label(blind), vision.short_label(seeing))
+        panels.setdefault(key, []).append((blind, seeing))
+    if not panels:
+        raise Skip(NO_BLIND_RUNS)
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.8 * len(panels), 5.0), squeeze=False)
+    for ax, ((table, blind_label, seeing_label), members) in zip(axes[0], panels.items()):
+        low, high = 0.0, 1.0
+        for blind, seeing in members:
+            means = vision.path_means(blind, seeing)
+            if means.empty:
+                continue
+            farther = int((means["seeing"] > means["blind"]).sum())
+            p = vision.wilcoxon_p(means["seeing"].to_numpy(), means["blind"].to_numpy())
+            ax.scatter(means["blind"], means["seeing"], s=18, alpha=0.75, color=POLICY_COLORS.get(blind.policy, "0.4"),
+                       label=f"{blind.policy}: seeing farther on {farther}/{len(means)} (p {fmt_p(p)})")
+            low = min(low, float(means.min().min()))
+            high = max(high, float(means.max().max()))
+        margin = 0.04 * (high - low)
+        ax.plot([low - margin, high + margin], [low - margin, high + margin], color="k", lw=1, ls="--")
+        ax.set_xlim(low - margin, high + margin)
+        ax.set_ylim(low - margin, high + margin)
+        ax.set_aspect("equal")
+        seeds = f"{seeds_text(members[0][0].seeds)} / {seeds_text(members[0][1].seeds)}"
+        ax.set_title(f"{table}: {blind_label}\nagainst {seeing_label} (seeds {seeds})", fontsize=9)
+        ax.set_xlabel("blind: final x per path, mean over seeds [m]")
+        ax.set_ylabel("seeing: final x per path, mean over seeds [m]")
+        ax.legend(loc="upper left", fontsize=7)
+    fig.suptitle("Vision against blind: the same evaluation paths, with and without the VAE latent", fontsize=12)
+    fig.tight_layout(rect=(0, 0, 1, 0.95))
+    return _save(fig, path)
+
+
+# ------------------------------------------------------------------------------------------
 # Driver
 
 @dataclass
@@ -502,6 +548,7 @@ FIGURES: dict[str, FigureFn] = {
     "fig_algorithms": lambda d, p: algorithm_curves(d.trained, p),
     "fig_slope_screen": lambda d, p: slope_screen_curves(d.loaded, p),
     "fig_slope_screen_standing": lambda d, p: slope_screen_standing(d.loaded, p),
+    "fig_vision_vs_blind": lambda d, p: vision_scatter(d.evaluated, p),
 }
 
 

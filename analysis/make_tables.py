@@ -30,6 +30,7 @@ Sample efficiency (the thesis argues it but never tabulates it), per seed:
 ``algorithms.py`` compares algorithms (when a table and method has runs of two or more),
 ``gaits.py`` tabulates the gait of every evaluated CPG policy (speed, drift, CPG parameters and
 which sit on a bound), ``terrain_gaits.py`` how it differs between platforms and ramps, and ``falls.py`` says where failed slope trials end (``--fall-margin``);
+``vision.py`` sets each blind row (``env.vision=false``) beside its seeing row, trials matched by path;
 ``training_episodes.py`` buckets each slope run's training episodes by timestep (``--episode-bucket``),
 and ``slope_screen.py`` sets each leave-one-out row of ``experiment=ablation_slope_screen`` between
 code_env_slope's run and Table 4.7's, cut to the screen's budget, and writes how each run's training
@@ -50,7 +51,7 @@ if __package__ in (None, ""):  # run as a script: make `analysis` importable
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from analysis import (ablation, algorithms, collect, falls, gaits, pairs, robustness, slope_screen,  # noqa: E402
-                      terrain_gaits, training_episodes)
+                      terrain_gaits, training_episodes, vision)
 from analysis.collect import Group, TableSpec  # noqa: E402
 from analysis.formatting import (  # noqa: E402
     fmt, fmt_ci, fmt_int, fmt_range, fmt_success, markdown_table, provenance, seeds_text, several_algorithms,
@@ -494,6 +495,13 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
         markdown = falls.falls_markdown(rows)
         write(out, "falls_by_terrain", markdown, rows)
         sections.append(markdown)
+
+    pooled, by_seed = vision.vision_rows([g for groups in grouped.values() for g in groups])
+    if pooled:
+        markdown = vision.pooled_markdown(pooled)
+        write(out, "vision_vs_blind", markdown, pooled)
+        sections.append(markdown)
+        write(out, "vision_vs_blind_seeds", vision.seeds_markdown(by_seed), by_seed)  # its own file, not stdout
 
     rows = slope_screen.screen_rows(loaded)
     if rows:

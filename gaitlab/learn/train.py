@@ -184,7 +184,19 @@ def prepare_run_dir(cfg: Config, root: Path) -> Optional[tuple[int, Path, Path]]
             path.unlink(missing_ok=True)
     else:
         truncate_logs(paths, checkpoint[0])
+        note_best_model_past_checkpoint(paths, checkpoint[0])
     return checkpoint
+
+
+def note_best_model_past_checkpoint(paths: RunPaths, steps: int) -> None:
+    """A best model saved after the checkpoint a run resumes from was trained in steps whose logs were
+    just dropped: it is kept (a policy of this run), and meta.json's best_model records the checkpoint."""
+    best = read_meta(paths.root).get("best_model") or {}
+    if not paths.best_model.exists() or int(best.get("timesteps") or 0) <= steps:
+        return
+    update_meta(paths.root, best_model={**best, "after_resumed_checkpoint": steps})
+    log.warning(f"best_model.zip ({int(best['timesteps']):,} timesteps) comes from the killed process's steps past "
+                f"the checkpoint at {steps:,}; it is kept, and stays the bar a resumed best model must beat")
 
 
 def truncate_logs(paths: RunPaths, steps: int) -> None:

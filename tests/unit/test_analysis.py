@@ -14,13 +14,15 @@ import shutil
 import subprocess
 import sys
 from pathlib import Path
+from typing import Sequence
 
 import pandas as pd
 import pytest
 import yaml
+from scipy import stats
 
 from analysis import (ablation, algorithms, collect, falls, formatting, gaits, make_figures, make_tables, pairs,
-                      robustness, slope_screen, training_episodes)
+                      robustness, slope_screen, training_episodes, vision)
 from gaitlab import runs
 
 REPO = Path(__file__).resolve().parents[2]
@@ -60,6 +62,7 @@ def test_every_figure_is_drawn_from_the_fixture(tmp_path):
     assert made.pop("fig_algorithms") is None  # the fixture is PPO only (drawn from ppo_and_sac below)
     assert made.pop("fig_slope_screen") is None  # no screen runs in the fixture (drawn from slope_screen_runs below)
     assert made.pop("fig_slope_screen_standing") is None
+    assert made.pop("fig_vision_vs_blind") is None  # the fixture's runs are all blind (drawn from blind runs below)
     missing = [name for name, path in made.items() if path is None]
     assert not missing, f"figures skipped on the fixture: {missing}"
     for name, path in made.items():
@@ -130,6 +133,19 @@ def test_seed_and_bookkeeping_keys_do_not_split_rows(tmp_path):
     make_tables.main([str(tmp_path), "--out", str(tmp_path / "out")])
     rows = pd.read_csv(tmp_path / "out" / "table_4_3.csv")
     assert len(rows) == 1 and rows.loc[0, "n_seeds"] == 2 and pd.isna(rows.loc[0, "split"])
+
+
+def test_an_evaluation_with_the_final_statistics_is_a_row_of_its_own(tmp_path):
+    """eval.normalizer=final is recorded in the summary, not config.yaml: it must not pool with own-statistics runs."""
+    _copy_run("table_4_3/plain-cpg/seed=0", tmp_path / "x" / "seed=0")
+    final = _copy_run("table_4_3/plain-cpg/seed=1", tmp_path / "x" / "seed=1")
+    meta = json.loads((final / "meta.json").read_text())
+    meta["evaluation"]["normalizer"] = "final"
+    (final / "meta.json").write_text(json.dumps(meta))
+    make_tables.main([str(tmp_path), "--out", str(tmp_path / "out")])
+    rows = pd.read_csv(tmp_path / "out" / "table_4_3.csv")
+    assert set(rows["split"]) == {"eval.normalizer=own", "eval.normalizer=final"}
+    assert (rows["n_seeds"] == 1).all()
 
 
 def test_runs_without_done_are_not_read(tmp_path):
@@ -306,6 +322,71 @@ def test_issue_13_runs_are_paired_with_the_default_run_of_their_seed_and_policy(
     assert row["cost_of_transport_change"] == pytest.approx(-0.5)
     assert "| energy_plain | table_4_3 | PPO+CPG+mod | 0 | deterministic | 50 % → 67 % | 10.00 → 12.00 | 1.50 → 0.75 | -50 % |" \
         in pairs.paired_markdown(rows)
+
+
+TRIALS_HEADER = "trial,seed,final_x_m,final_y_m,reached_goal,goal_time_s,fell,duration_s,return,cost_of_transport\n"
+
+
+def _slope_run(root: Path, experiment: str, seed: int, vision: bool, final_x: Sequence[float],
+               path_seeds: Sequence[int] = (1, 2, 3, 4)) -> Path:
+    """A copy of the fixture's Table 4.7 PPO+CPG+mod run with the given vision switch and trials
+    (a trial reaching 10 m reached the goal)."""
+    run = _copy_run("table_4_7/slope-cpg_mod/seed=0", root / experiment / "slope-cpg_mod" / f"seed={seed}")
+    _edit_config(run, "experiment_name", experiment)
+    _edit_config(run, "seed", seed)
+    _edit_config(run, "env.vision", vision)
+    lines = [f"{k},{s},{x},0,{x >= 10},{'20.0' if x >= 10 else ''},{x < 10},20.0,1,1.0"
+             for k, (s, x) in enumerate(zip(path_seeds, final_x))]
+    (run / "eval" / "trials.csv").write_text(TRIALS_HEADER + "\n".join(lines) + "\n")
+    return run
+
+
+def test_blind_runs_are_set_beside_the_seeing_runs_of_the_same_config_path_by_path(tmp_path):
+    _slope_run(tmp_path, "table_4_7", 0, True, [2.0, 3.0, 10.0, 1.0])
+    _slope_run(tmp_path, "table_4_7", 1, True, [1.0, 1.0, 4.0, 1.0])
+    _slope_run(tmp_path, "vision_ablation", 0, False, [1.0, 2.0, 3.0, 1.0])
+    other = _slope_run(tmp_path, "vision_ablation", 5, False, [9.0, 9.0, 9.0, 9.0])
+    _edit_config(other, "ppo.learning_rate", 0.001)  # differs in more than env.vision: no seeing row to pair with
+
+    groups = [g for groups in collect.group_runs(collect.load_runs([tmp_path])).values() for g in groups]
+    pooled, by_seed = vision.vision_rows(groups)
+    assert len(pooled) == 1
+    row = pooled[0]
+    assert (row["blind"], row["seeing"]) == ("PPO+CPG+mod (vision_ablation)", "PPO+CPG+mod (table_4_7)")
+    assert (row["blind_seeds"], row["seeing_seeds"], row["paths"]) == ("0", "0, 1", 4)
+    # per path, seeing's mean over its seeds is [1.5, 2, 7, 1] against blind's [1, 2, 3, 1]
+    assert (row["seeing_farther"], row["ties"]) == (2, 2)
+    assert row["seeing_mean_final_x_m"] == pytest.approx(2.875) and row["blind_mean_final_x_m"] == pytest.approx(1.75)
+    assert (row["seeing_successes"], row["seeing_trials"], row["blind_successes"], row["blind_trials"]) == (1, 8, 0, 4)
+    assert row["fisher_p"] == pytest.approx(1.0)
+    assert row["wilcoxon_p"] == pytest.approx(stats.wilcoxon([1.5, 2, 7, 1], [1, 2, 3, 1]).pvalue)
+    # seed means: seeing 4.00 and 1.75 against blind 1.75 (one seed against two: p = 1 with this tie)
+    assert (row["seeing_seed_means_m"], row["blind_seed_means_m"]) == ("4.00, 1.75", "1.75")
+    assert row["seed_mannwhitney_p"] == pytest.approx(1.0)
+
+    assert [(r["blind_seed"], r["seeing_seed"], r["seeing_farther"], r["ties"]) for r in by_seed] == [(0, 0, 3, 1),
+                                                                                                    (0, 1, 1, 2)]
+    assert math.isfinite(by_seed[0]["wilcoxon_p"])
+
+    out = tmp_path / "out"
+    make_tables.main([str(tmp_path), "--out", str(out)])
+    assert "| table_4_7 | PPO+CPG+mod (vision_ablation) | PPO+CPG+mod (table_4_7) | deterministic, best model | " \
+           "0 / 0, 1 | 0/4 | 1/8 | 1.00 | 1.75 | 2.88 | 2/4, 2 tied |" in (out / "vision_vs_blind.md").read_text()
+    assert len(pd.read_csv(out / "vision_vs_blind_seeds.csv")) == 2
+    drawn = make_figures.make_figures([tmp_path], out, only=["fig_vision_vs_blind"])["fig_vision_vs_blind"]
+    assert drawn == out / "fig_vision_vs_blind.png" and drawn.stat().st_size > 5000
+
+
+def test_runs_that_walked_other_paths_are_not_compared_seed_by_seed(tmp_path, capsys):
+    _slope_run(tmp_path, "table_4_7", 0, True, [2.0, 3.0, 4.0, 1.0])
+    _slope_run(tmp_path, "table_4_7", 1, True, [2.0, 3.0, 4.0, 1.0], path_seeds=(5, 6, 7, 8))
+    _slope_run(tmp_path, "vision_ablation", 0, False, [1.0, 2.0, 3.0, 1.0])
+    groups = [g for groups in collect.group_runs(collect.load_runs([tmp_path])).values() for g in groups]
+    pooled, by_seed = vision.vision_rows(groups)
+    assert [(r["blind_seed"], r["seeing_seed"]) for r in by_seed] == [(0, 0)]
+    assert pooled[0]["paths"] == 0  # no path was walked by all three runs
+    err = capsys.readouterr().err
+    assert "walked different paths" in err and "8 path(s) not walked by every run" in err
 
 
 # ------------------------------------------------------------------------------------------
@@ -554,6 +635,22 @@ def test_golden_falls_table_places_every_failed_trial_on_a_path_its_trace_confir
     assert rows["traces_checked"].sum() == 2 and rows["traces_disagreeing"].sum() == 0  # the two cpg_mod traces
     # plain PPO+CPG ends 0.025-0.034 m out, on the first 3 cm ramp [0.005, 0.035) within 1 cm of its end
     assert (rows.loc[rows["method"] == "cpg", "ramp_end"] == rows.loc[rows["method"] == "cpg", "failed"]).all()
+
+
+def test_a_trial_that_ends_past_the_corridor_without_falling_left_the_path(tmp_path):
+    run_dir = _copy_run("table_4_7/slope-cpg/seed=0", tmp_path / "table_4_7" / "slope-cpg" / "seed=0")
+    header = "trial,seed,final_x_m,final_y_m,reached_goal,goal_time_s,fell,duration_s,return,cost_of_transport\n"
+    (run_dir / "eval" / "trials.csv").write_text(header + "0,1000000,6.2,-1.0003,False,,False,17.4,1,1.0\n"
+                                                          "1,1000001,3.1,1.2,False,,True,9.0,1,1.0\n"  # fell over the edge
+                                                          "2,1000002,2.5,0.4,False,,False,40.0,1,1.0\n"  # ran out of time
+                                                          "3,1000003,10.0,0.99,True,30.0,False,30.0,1,1.0\n")
+    _edit_config(run_dir, "env.corridor_half_width_m", 1.0)
+    (run,) = [r for r in collect.load_runs([tmp_path]) if r.evaluation is None]
+    assert falls.corridor_of(run) == 1.0
+    assert falls.run_places(run).off_path == 1
+    _edit_config(run_dir, "eval.ignore_corridor", True)  # the trials ran without a corridor: none left by it
+    (run,) = [r for r in collect.load_runs([tmp_path]) if r.evaluation is None]
+    assert falls.corridor_of(run) is None and falls.run_places(run).off_path == 0
 
 
 def test_a_trace_that_disagrees_with_the_regenerated_path_places_only_its_own_trial(tmp_path):
