@@ -1,0 +1,4 @@
+- seed=2
+- experiment=vision_ablation
+- train.update_threads=1
+- train.progress_bar=False
