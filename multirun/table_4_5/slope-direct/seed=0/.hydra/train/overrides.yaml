@@ -1,0 +1,5 @@
+- method=direct
+- seed=0
+- experiment=table_4_5
+- train.update_threads=1
+- train.progress_bar=False
