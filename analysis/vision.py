@@ -30,6 +30,7 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
+from analysis.ablation import seeds_rank_p
 from analysis.collect import Group, Run, is_ablation, method_label, sweep_directory
 from analysis.formatting import fmt, fmt_p, markdown_table, provenance, seeds_text
 
@@ -73,13 +74,6 @@ def wilcoxon_p(seeing: np.ndarray, blind: np.ndarray) -> float:
     if len(seeing) == 0 or np.all(seeing == blind):
         return math.nan
     return float(stats.wilcoxon(seeing, blind).pvalue)
-
-
-def _mannwhitney_p(seeing: np.ndarray, blind: np.ndarray) -> float:
-    """Two-sided exact Mann-Whitney U p of the seeds' mean final x; NaN without a seed on each side."""
-    if len(seeing) == 0 or len(blind) == 0:
-        return math.nan
-    return float(stats.mannwhitneyu(seeing, blind, method="exact").pvalue)
 
 
 def _listed(seed_means: pd.Series) -> str:
@@ -163,7 +157,7 @@ def pooled_row(blind: Group, seeing: Group) -> dict[str, Any]:
     row.update({"blind_seeds": seeds_text(blind.seeds), "seeing_seeds": seeds_text(seeing.seeds),
                 **_compared(seeing_mean, blind_mean),
                 "blind_seed_means_m": _listed(blind_seed_means), "seeing_seed_means_m": _listed(seeing_seed_means),
-                "seed_mannwhitney_p": _mannwhitney_p(seeing_seed_means.to_numpy(), blind_seed_means.to_numpy()),
+                "seed_mannwhitney_p": seeds_rank_p(seeing_seed_means.tolist(), blind_seed_means.tolist()),
                 "blind_successes": blind_ok, "blind_trials": blind_n,
                 "seeing_successes": seeing_ok, "seeing_trials": seeing_n, "fisher_p": float(fisher)})
     blind_source, seeing_source = provenance(blind), provenance(seeing)

@@ -639,11 +639,10 @@ def test_golden_falls_table_places_every_failed_trial_on_a_path_its_trace_confir
 
 def test_a_trial_that_ends_past_the_corridor_without_falling_left_the_path(tmp_path):
     run_dir = _copy_run("table_4_7/slope-cpg/seed=0", tmp_path / "table_4_7" / "slope-cpg" / "seed=0")
-    header = "trial,seed,final_x_m,final_y_m,reached_goal,goal_time_s,fell,duration_s,return,cost_of_transport\n"
-    (run_dir / "eval" / "trials.csv").write_text(header + "0,1000000,6.2,-1.0003,False,,False,17.4,1,1.0\n"
-                                                          "1,1000001,3.1,1.2,False,,True,9.0,1,1.0\n"  # fell over the edge
-                                                          "2,1000002,2.5,0.4,False,,False,40.0,1,1.0\n"  # ran out of time
-                                                          "3,1000003,10.0,0.99,True,30.0,False,30.0,1,1.0\n")
+    (run_dir / "eval" / "trials.csv").write_text(TRIALS_HEADER + "0,1000000,6.2,-1.0003,False,,False,17.4,1,1.0\n"
+                                                                 "1,1000001,3.1,1.2,False,,True,9.0,1,1.0\n"  # fell over the edge
+                                                                 "2,1000002,2.5,0.4,False,,False,40.0,1,1.0\n"  # ran out of time
+                                                                 "3,1000003,10.0,0.99,True,30.0,False,30.0,1,1.0\n")
     _edit_config(run_dir, "env.corridor_half_width_m", 1.0)
     (run,) = [r for r in collect.load_runs([tmp_path]) if r.evaluation is None]
     assert falls.corridor_of(run) == 1.0
