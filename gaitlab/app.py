@@ -14,6 +14,7 @@ from hydra.types import RunMode
 from omegaconf import DictConfig
 
 from gaitlab.config import CONF_DIR, Config, ConfigError, register_configs, to_config
+from gaitlab.workers import WorkerError
 
 log = logging.getLogger(__name__)
 
@@ -211,6 +212,9 @@ def _hydra_main(dict_cfg: DictConfig) -> None:
     except ConfigError as error:
         print(f"gaitlab: config error: {error}", file=sys.stderr)
         sys.exit(2)
+    except WorkerError as error:
+        log.error(f"gaitlab: {error}")  # the run's gaitlab.log keeps it too
+        sys.exit(1)
 
 
 def main() -> None:

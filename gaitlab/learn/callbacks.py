@@ -112,7 +112,7 @@ def progress_line(done: int, total: int, steps_per_s: float, ep_rew_mean: Option
                   ep_len_mean: Optional[float]) -> str:
     """One line on a training run's progress: timesteps, SB3's mean training reward and
     episode length (last 100 episodes), speed and the time left at that speed."""
-    parts = [f"timesteps {done:,} / {total:,} ({100.0 * done / max(total, 1):.0f} %)"]
+    parts = [f"timesteps {done:,} / {total:,} ({min(100.0, 100.0 * done / max(total, 1)):.0f} %)"]
     if ep_rew_mean is not None:
         parts.append(f"ep_rew_mean {ep_rew_mean:,.0f}")
     if ep_len_mean is not None:

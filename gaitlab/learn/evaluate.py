@@ -13,7 +13,6 @@ from __future__ import annotations
 import dataclasses
 import logging
 import math
-import multiprocessing
 import pickle
 from pathlib import Path
 from typing import Any, Callable, Optional
@@ -34,6 +33,7 @@ from gaitlab.envs.locomotion import LocomotionEnv
 from gaitlab.learn.algorithms import Model, algorithm_class
 from gaitlab.runs import TRIAL_COLUMNS, RunPaths, checkpoint_choice, checkpoint_steps, read_meta, summarize_trials
 from gaitlab.sim.robot import MOTOR_NAMES
+from gaitlab.workers import map_in_workers
 
 log = logging.getLogger(__name__)
 GRAVITY_MPS2 = 9.81
@@ -293,23 +293,15 @@ class TrialRunner:
         self.env.close()
 
 
-_RUNNER: Optional[TrialRunner] = None
-_INIT_ERROR: Optional[BaseException] = None
+_RUNNER: Optional[TrialRunner] = None  # the trial runner of this worker process
 
 
-def _worker_init(cfg: Config, root: Path, model_choice: str, policy: str) -> None:
-    # An exception escaping a Pool initializer kills the worker and the Pool starts another, for
-    # ever; kept here, it is raised by the first trial and reaches the parent instead.
-    global _RUNNER, _INIT_ERROR
-    try:
-        _RUNNER = TrialRunner(cfg, root, model_choice, policy)
-    except Exception as error:  # noqa: BLE001 - re-raised in _worker_trial
-        _INIT_ERROR = error
+def _start_runner(cfg: Config, root: Path, model_choice: str, policy: str) -> None:
+    global _RUNNER
+    _RUNNER = TrialRunner(cfg, root, model_choice, policy)
 
 
 def _worker_trial(trial: int):
-    if _INIT_ERROR is not None:
-        raise _INIT_ERROR
     assert _RUNNER is not None
     return _RUNNER(trial)
 
@@ -329,12 +321,11 @@ def run_trials(cfg: Config, root: Path, model_choice: str, policy: str) -> list[
             finally:
                 runner.close()
         else:
-            # forkserver, not fork: a forked child of a process with threads (submitit, loky) can deadlock
-            context = multiprocessing.get_context("forkserver")
-            with context.Pool(workers, initializer=_worker_init, initargs=(cfg, root, model_choice, policy)) as pool:
-                for result in pool.imap_unordered(_worker_trial, range(episodes)):
-                    results.append(result)
-                    progress.update()
+            for result in map_in_workers(_worker_trial, range(episodes), workers, _start_runner,
+                                         (cfg, root, model_choice, policy), what=f"evaluation ({policy})",
+                                         fix="eval.n_workers=1 runs the trials in this process"):
+                results.append(result)
+                progress.update()
     finally:
         progress.close()
     return sorted(results, key=lambda result: result[0]["trial"])

@@ -19,6 +19,8 @@ import gymnasium as gym
 import torch
 from omegaconf import OmegaConf
 from stable_baselines3.common.logger import Logger, TensorBoardOutputFormat
+from stable_baselines3.common.on_policy_algorithm import OnPolicyAlgorithm
+from stable_baselines3.common.type_aliases import TrainFrequencyUnit
 from stable_baselines3.common.utils import set_random_seed
 from stable_baselines3.common.vec_env import VecEnv, VecMonitor, VecNormalize
 
@@ -111,6 +113,26 @@ def _refuse_if_config_differs(paths: RunPaths, cfg: Config, what: str) -> None:
             + "; ".join(differences)
             + "); rerun with the same settings, pick another run_dir=, or add overwrite=true"
         )
+
+
+def rollout_size(model: Model) -> Optional[int]:
+    """Timesteps one rollout collects: stable-baselines3 learns in whole rollouts (PPO: ``n_steps``
+    per env; SAC/TD3: ``train_freq`` steps per env); None when rollouts are counted in episodes."""
+    if isinstance(model, OnPolicyAlgorithm):
+        return model.n_steps * model.n_envs
+    if model.train_freq.unit == TrainFrequencyUnit.STEP:
+        return model.train_freq.frequency * model.n_envs
+    return None
+
+
+def trained_budget(model: Model, asked: int) -> int:
+    """The timesteps ``model.learn`` reaches when asked for ``asked``: whole rollouts past the
+    model's own timesteps."""
+    rollout = rollout_size(model)
+    if rollout is None:
+        return asked
+    remaining = max(asked - model.num_timesteps, 0)
+    return model.num_timesteps + -(-remaining // rollout) * rollout
 
 
 def wants_more_steps(cfg: Config, root: Path) -> bool:
@@ -284,13 +306,17 @@ def train(cfg: Config, root: Path) -> Path:
         Logger(str(paths.progress.parent), [AppendingCSVWriter(paths.progress), TensorBoardOutputFormat(str(paths.tensorboard))])
     )
     start_steps, start_time = model.num_timesteps, time.monotonic()
+    reached = trained_budget(model, budget)
+    if reached != budget:
+        log.warning(f"{budget:,} timesteps asked; one rollout is {rollout_size(model):,}, so training "
+                    f"stops at {reached:,}")
 
     def note_checkpoint(steps: int) -> None:
         _note_open_segment(paths, start_steps, steps, elapsed_before + time.monotonic() - start_time)
 
     saver = RolloutCheckpoint(paths, cfg.train.checkpoint_every, save_replay_buffer=cfg.algo.off_policy,
                               on_save=note_checkpoint)
-    callbacks = [saver, EpisodeLog(paths.monitor, elapsed_before), ProgressLog(budget),
+    callbacks = [saver, EpisodeLog(paths.monitor, elapsed_before), ProgressLog(reached),
                  UpdateThreads(cfg.train.update_threads, cfg.train.torch_threads)]
     if cfg.train.save_best:
         best_so_far = (meta.get("best_model") or {}).get("ep_rew_mean") if (checkpoint and paths.best_model.exists()) else None

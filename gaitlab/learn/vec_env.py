@@ -7,10 +7,10 @@ so one round trip serves the whole block and physics uses every core.
 
 from __future__ import annotations
 
-import multiprocessing as mp
 import os
 import signal
 import time
+import traceback
 from typing import Any, Callable, Optional, Sequence
 
 import gymnasium as gym
@@ -18,7 +18,10 @@ import numpy as np
 from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv
 from stable_baselines3.common.vec_env.base_vec_env import CloudpickleWrapper, VecEnvIndices
 
+from gaitlab.workers import WorkerError, worker_context
+
 EnvFactory = Callable[[], gym.Env]
+WORKER_FIX = "train.vec_env=dummy runs the envs in the training process"
 
 
 def _step_block(envs: list[gym.Env], actions: np.ndarray, info_keys: Optional[tuple[str, ...]]) -> tuple:
@@ -54,6 +57,35 @@ def _wait_for_command(remote: Any, spin_s: float) -> None:
         os.sched_yield()
 
 
+def _answer(envs: list[gym.Env], cmd: str, data: Any, info_keys: Optional[tuple[str, ...]]) -> Any:
+    """The reply to one parent command."""
+    if cmd == "step":
+        return _step_block(envs, data, info_keys)
+    if cmd == "reset":
+        seeds, options = data
+        results = [env.reset(seed=seed, **({"options": opt} if opt else {})) for env, seed, opt in zip(envs, seeds, options)]
+        return np.stack([r[0] for r in results]), [r[1] for r in results]
+    if cmd == "get_spaces":
+        return envs[0].observation_space, envs[0].action_space
+    if cmd == "get_attr":
+        name, indices = data
+        return [envs[i].get_wrapper_attr(name) for i in indices]
+    if cmd == "set_attr":
+        name, value, indices = data
+        for i in indices:
+            setattr(envs[i], name, value)
+        return None
+    if cmd == "env_method":
+        name, args, kwargs, indices = data
+        return [envs[i].get_wrapper_attr(name)(*args, **kwargs) for i in indices]
+    if cmd == "is_wrapped":
+        wrapper, indices = data
+        from stable_baselines3.common.env_util import is_wrapped
+
+        return [is_wrapped(envs[i], wrapper) for i in indices]
+    raise NotImplementedError(f"unknown worker command {cmd!r}")
+
+
 def _worker(
     remote: Any,
     parent_remote: Any,
@@ -61,14 +93,16 @@ def _worker(
     info_keys: Optional[tuple[str, ...]],
     spin_s: float = 0.0,
 ) -> None:
-    """Worker loop: owns a block of envs and answers the parent's commands."""
+    """Worker loop: owns a block of envs and answers the parent's commands with ``("ok", reply)``,
+    or ``("error", traceback)`` once (then exits) when building its envs or a command raised."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides how to stop
     parent_remote.close()
-    import torch
-
-    torch.set_num_threads(1)
-    envs = [factory() for factory in factories.var]
+    envs: list[gym.Env] = []
     try:
+        import torch
+
+        torch.set_num_threads(1)
+        envs = [factory() for factory in factories.var]
         while True:
             if spin_s > 0:
                 _wait_for_command(remote, spin_s)
@@ -76,37 +110,14 @@ def _worker(
                 cmd, data = remote.recv()
             except EOFError:
                 break
-            if cmd == "step":
-                remote.send(_step_block(envs, data, info_keys))
-            elif cmd == "reset":
-                seeds, options = data
-                results = [
-                    env.reset(seed=seed, **({"options": opt} if opt else {}))
-                    for env, seed, opt in zip(envs, seeds, options)
-                ]
-                remote.send((np.stack([r[0] for r in results]), [r[1] for r in results]))
-            elif cmd == "get_spaces":
-                remote.send((envs[0].observation_space, envs[0].action_space))
-            elif cmd == "get_attr":
-                name, indices = data
-                remote.send([envs[i].get_wrapper_attr(name) for i in indices])
-            elif cmd == "set_attr":
-                name, value, indices = data
-                for i in indices:
-                    setattr(envs[i], name, value)
-                remote.send(None)
-            elif cmd == "env_method":
-                name, args, kwargs, indices = data
-                remote.send([envs[i].get_wrapper_attr(name)(*args, **kwargs) for i in indices])
-            elif cmd == "is_wrapped":
-                wrapper, indices = data
-                from stable_baselines3.common.env_util import is_wrapped
-
-                remote.send([is_wrapped(envs[i], wrapper) for i in indices])
-            elif cmd == "close":
+            if cmd == "close":
                 break
-            else:
-                raise NotImplementedError(f"unknown worker command {cmd!r}")
+            remote.send(("ok", _answer(envs, cmd, data, info_keys)))
+    except Exception:  # noqa: BLE001 - the parent raises it with this text
+        try:
+            remote.send(("error", traceback.format_exc()))
+        except (BrokenPipeError, EOFError, OSError):
+            pass
     finally:
         for env in envs:
             env.close()
@@ -135,7 +146,7 @@ class WorkerPoolVecEnv(VecEnv):
             raise ValueError(f"n_workers must be in [1, {len(factories)}], got {n_workers}")
         bounds = np.linspace(0, len(factories), n_workers + 1).round().astype(int)
         self._blocks = [(int(lo), int(hi)) for lo, hi in zip(bounds[:-1], bounds[1:])]
-        context = mp.get_context(start_method)
+        context = worker_context(start_method)
         keys = tuple(info_keys) if info_keys is not None else None
         self._remotes, self._processes = [], []
         for lo, hi in self._blocks:
@@ -149,17 +160,43 @@ class WorkerPoolVecEnv(VecEnv):
             work_remote.close()
             self._remotes.append(remote)
             self._processes.append(process)
-        self._remotes[0].send(("get_spaces", None))
-        observation_space, action_space = self._remotes[0].recv()
         self.closed = False
+        try:
+            self._send(0, ("get_spaces", None))
+            observation_space, action_space = self._receive(0)
+        except WorkerError:
+            self.close()
+            raise
         super().__init__(len(factories), observation_space, action_space)
 
+    def _send(self, worker: int, message: tuple) -> None:
+        try:
+            self._remotes[worker].send(message)
+        except (BrokenPipeError, ConnectionResetError, EOFError):
+            self._receive(worker)  # the worker's last word, or its exit code
+            raise self._died(worker) from None
+
+    def _receive(self, worker: int) -> Any:
+        """Worker ``worker``'s reply; a worker that raised or died fails training with its reason."""
+        try:
+            status, payload = self._remotes[worker].recv()
+        except (EOFError, ConnectionResetError, BrokenPipeError, OSError):
+            raise self._died(worker) from None
+        if status == "error":
+            raise WorkerError(f"training env worker {worker} failed; {WORKER_FIX}\n{payload}")
+        return payload
+
+    def _died(self, worker: int) -> WorkerError:
+        process = self._processes[worker]
+        process.join(timeout=1.0)
+        return WorkerError(f"training env worker {worker} died (exit code {process.exitcode}); {WORKER_FIX}")
+
     def step_async(self, actions: np.ndarray) -> None:
-        for remote, (lo, hi) in zip(self._remotes, self._blocks):
-            remote.send(("step", actions[lo:hi]))
+        for worker, (lo, hi) in enumerate(self._blocks):
+            self._send(worker, ("step", actions[lo:hi]))
 
     def step_wait(self):
-        results = [remote.recv() for remote in self._remotes]
+        results = [self._receive(worker) for worker in range(len(self._remotes))]
         obs = np.concatenate([r[0] for r in results])
         rewards = np.concatenate([r[1] for r in results])
         dones = np.concatenate([r[2] for r in results])
@@ -168,9 +205,9 @@ class WorkerPoolVecEnv(VecEnv):
         return obs, rewards, dones, infos
 
     def reset(self):
-        for remote, (lo, hi) in zip(self._remotes, self._blocks):
-            remote.send(("reset", (self._seeds[lo:hi], self._options[lo:hi])))
-        results = [remote.recv() for remote in self._remotes]
+        for worker, (lo, hi) in enumerate(self._blocks):
+            self._send(worker, ("reset", (self._seeds[lo:hi], self._options[lo:hi])))
+        results = [self._receive(worker) for worker in range(len(self._remotes))]
         self.reset_infos = [info for r in results for info in r[1]]
         self._reset_seeds()
         self._reset_options()
@@ -201,10 +238,10 @@ class WorkerPoolVecEnv(VecEnv):
     def _ask(self, cmd: str, make_data: Callable[[list[int]], Any], indices: VecEnvIndices) -> list[Any]:
         groups = self._by_worker(indices)
         for worker, local in groups:
-            self._remotes[worker].send((cmd, make_data(local)))
+            self._send(worker, (cmd, make_data(local)))
         answers: list[Any] = []
         for worker, _ in groups:
-            answer = self._remotes[worker].recv()
+            answer = self._receive(worker)
             if answer is not None:
                 answers.extend(answer)
         return answers
