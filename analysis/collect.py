@@ -106,7 +106,7 @@ IGNORED_KEYS = (
     "eval.deterministic", "eval.extra_policies", "eval.n_workers", "eval.out_dir", "eval.tag",
     "vae.out_dir", "vae.export_dir", "vae.progress_bar", "collect.progress_bar",
 )
-IGNORED_SECTIONS = {"train": ("rollout", "bench", "collect", "video"), "vae": ()}
+IGNORED_SECTIONS = {"train": ("rollout", "bench", "collect", "video", "search"), "vae": ()}
 
 
 @dataclass

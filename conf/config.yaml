@@ -12,6 +12,7 @@ defaults:
   - experiment: null     # a thesis-table preset: experiment=table_4_3 | table_4_5 | table_4_7 | smoke
   - policy: null         # a shipped policy (conf/policy/): task=evaluate|video policy=plain_cpg_mod
   - perturb: null        # a robustness evaluation (conf/perturb/): task=evaluate perturb=imu_noise
+  - hparams_search: null # a hyperparameter search (conf/hparams_search/): --multirun hparams_search=plain_cpg
 
 task: train              # train (then evaluate) | evaluate | rollout | bench | collect | vae | probe | video | fork
 seed: 0

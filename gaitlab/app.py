@@ -7,6 +7,7 @@ import json
 import logging
 import sys
 from pathlib import Path
+from typing import Optional
 
 import hydra
 from hydra.core.hydra_config import HydraConfig
@@ -35,24 +36,15 @@ def resolve_run_dir(cfg: Config) -> Path:
 
 def run_train(cfg: Config) -> dict[str, float]:
     """Train (or resume) one run, evaluate it, mark it done; returns the evaluation summary."""
-    from gaitlab.learn.evaluate import evaluate, format_summary
-    from gaitlab.learn.train import train, wants_more_steps
-    from gaitlab.runs import is_done, mark_done, update_meta
+    from gaitlab.learn.pipeline import train_and_evaluate
+    from gaitlab.learn.train import wants_more_steps
+    from gaitlab.runs import is_done
 
     root = resolve_run_dir(cfg)
     if in_sweep() and is_done(root) and not cfg.overwrite and not wants_more_steps(cfg, root):
         log.info(f"skipping finished run {root} (add overwrite=true to redo it)")
         return {}
-    cfg = dataclasses.replace(cfg, run_dir=str(root))
-    train(cfg, root)
-    summaries = evaluate(cfg, root)
-    summary = next(iter(summaries.values()))
-    update_meta(root, status="finished", evaluation=summary, evaluations=summaries)
-    mark_done(root)
-    for one in summaries.values():
-        log.info(f"{cfg.env.name}-{cfg.method.name} seed={cfg.seed}: {format_summary(one)}")
-    log.info(f"run directory: {root}")
-    return summary
+    return next(iter(train_and_evaluate(cfg, root).values()))
 
 
 def _mark_evaluated(root: Path) -> None:
@@ -165,9 +157,10 @@ def run_evaluate(cfg: Config) -> dict[str, float]:
     return main
 
 
-def run_task(cfg: Config) -> None:
+def run_task(cfg: Config) -> Optional[float]:
     """Run ``cfg.task``. Train and evaluate log their summaries (console and the run's
-    ``gaitlab.log``); the other tasks print one JSON result to stdout for scripts."""
+    ``gaitlab.log``); ``search`` returns its score (the Optuna sweeper's objective); the other
+    tasks print one JSON result to stdout for scripts."""
     if cfg.task == "train":
         run_train(cfg)
     elif cfg.task == "evaluate":
@@ -196,6 +189,11 @@ def run_task(cfg: Config) -> None:
         from gaitlab.fork import fork_run
 
         print(json.dumps(fork_run(cfg, resolve_run_dir(cfg))))
+    elif cfg.task == "search":
+        from gaitlab.search import run_search_trial
+
+        overrides = HydraConfig.get().overrides.task if HydraConfig.initialized() else ()
+        return run_search_trial(cfg, resolve_run_dir(cfg), overrides)
     elif cfg.task == "vae":  # vision (issue 4)
         from gaitlab.vision.train import train_vae
 
@@ -205,10 +203,10 @@ def run_task(cfg: Config) -> None:
 
 
 @hydra.main(version_base="1.3", config_path=str(CONF_DIR), config_name="config")
-def _hydra_main(dict_cfg: DictConfig) -> None:
+def _hydra_main(dict_cfg: DictConfig) -> Optional[float]:
     try:
         cfg = to_config(dict_cfg)
-        run_task(cfg)
+        return run_task(cfg)
     except ConfigError as error:
         print(f"gaitlab: config error: {error}", file=sys.stderr)
         sys.exit(2)

@@ -7,6 +7,7 @@ them types, reject unknown keys and check cross-field constraints in ``__post_in
 
 from __future__ import annotations
 
+import hashlib
 import math
 import re
 from dataclasses import dataclass, field
@@ -19,7 +20,7 @@ from omegaconf import DictConfig, OmegaConf
 CONF_DIR = Path(__file__).resolve().parent.parent / "conf"
 ENV_NAMES = ("plain", "slope")
 METHOD_NAMES = ("direct", "cpg", "cpg_mod")
-TASKS = ("train", "evaluate", "rollout", "bench", "collect", "vae", "video", "probe", "fork")
+TASKS = ("train", "evaluate", "rollout", "bench", "collect", "vae", "video", "probe", "fork", "search")
 PENALTIES = ("time", "distance")
 ACTIVATIONS = ("tanh", "relu", "elu", "leaky_relu")
 VEC_ENVS = ("dummy", "subproc")
@@ -827,6 +828,32 @@ class VAEConfig:
 
 
 @dataclass
+class SearchConfig:
+    """``task=search``: one hyperparameter-search trial scored over several seeds (conf/hparams_search/).
+
+    Each seed of ``seeds`` trains ``physics_steps`` physics steps (500 Hz; the policy makes
+    ``physics_steps / control.action_repeat`` decisions) and is evaluated on ``episodes`` trials
+    with the deterministic policy; the trial's score is the ``quantile`` over seeds of their mean
+    final x. ``study_name`` and ``storage`` name the Optuna study the trial belongs to, for pruning
+    after each seed (null: no pruning).
+    """
+
+    seeds: list[int] = field(default_factory=lambda: [1000, 1001, 1002])
+    physics_steps: int = 500_000
+    episodes: int = 10
+    quantile: float = 0.25
+    study_name: Optional[str] = None
+    storage: Optional[str] = None
+
+    def __post_init__(self) -> None:
+        _require(len(self.seeds) > 0, "search.seeds", "needs at least one seed")
+        _require(len(set(self.seeds)) == len(self.seeds), "search.seeds", f"repeats a seed: {self.seeds}")
+        _require(self.physics_steps > 0, "search.physics_steps", "must be positive")
+        _require(self.episodes > 0, "search.episodes", "must be positive")
+        _require(0.0 <= self.quantile <= 1.0, "search.quantile", f"must be in [0, 1], got {self.quantile}")
+
+
+@dataclass
 class Config:
     """The whole gaitlab config tree."""
 
@@ -852,6 +879,7 @@ class Config:
     # vision (issue 4)
     collect: CollectConfig = field(default_factory=CollectConfig)
     vae: VAEConfig = field(default_factory=VAEConfig)
+    search: SearchConfig = field(default_factory=SearchConfig)
 
     def __post_init__(self) -> None:
         _require(self.task in TASKS, "task", f"unknown task {self.task!r}; choose one of {TASKS}")
@@ -908,6 +936,14 @@ def complete_saved_config(saved: dict[str, Any]) -> dict[str, Any]:
             node.setdefault(parts[-1], value)
     merged = OmegaConf.merge(OmegaConf.structured(Config), OmegaConf.create(patched))
     return OmegaConf.to_container(merged, resolve=True)  # type: ignore[return-value]
+
+
+def digest(text: str) -> str:
+    """A short stable name for ``text`` (``${digest:...}`` in conf/: a search trial's folder)."""
+    return hashlib.sha1(str(text).encode()).hexdigest()[:10]
+
+
+OmegaConf.register_new_resolver("digest", digest, replace=True)  # at import: joblib workers resolve it too
 
 
 def register_configs() -> None:

@@ -41,7 +41,7 @@ log = logging.getLogger(__name__)
 # A budget may grow on resume (extending an unfinished run); everything that shapes learning must match.
 # Training clips (train.video_*, drawn with video.*) only watch the policy.
 RESUMABLE_DIFFERENCES = (
-    "task", "overwrite", "run_dir", "eval", "rollout", "bench", "video",
+    "task", "overwrite", "run_dir", "eval", "rollout", "bench", "video", "search",
     "train.total_timesteps", "ppo.total_timesteps", *EXECUTION_ONLY_KEYS,
 )
 RUN_FILES = ("config.yaml", "meta.json", "train", "tb", "checkpoints", "model.zip", "vecnormalize.pkl",
