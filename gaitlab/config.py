@@ -17,9 +17,10 @@ from typing import Any, Optional, Sequence
 from hydra.core.config_store import ConfigStore
 from omegaconf import DictConfig, OmegaConf
 
+from gaitlab.methods import METHOD_NAMES, METHODS
+
 CONF_DIR = Path(__file__).resolve().parent.parent / "conf"
 ENV_NAMES = ("plain", "slope")
-METHOD_NAMES = ("direct", "cpg", "cpg_mod")
 TASKS = ("train", "evaluate", "rollout", "bench", "collect", "vae", "video", "probe", "fork", "search")
 PENALTIES = ("time", "distance")
 ACTIVATIONS = ("tanh", "relu", "elu", "leaky_relu")
@@ -335,7 +336,7 @@ class MethodConfig:
         _require(
             self.name in METHOD_NAMES,
             "method.name",
-            f"unknown method {self.name!r}; choose one of {METHOD_NAMES} (method=direct|cpg|cpg_mod)",
+            f"unknown method {self.name!r}; choose one of {METHOD_NAMES} (conf/method/, e.g. method=cpg_mod)",
         )
         _require(self.residual_rad >= 0, "method.residual_rad", "must be >= 0 (thesis: 0.1)")
         _require(
@@ -896,7 +897,7 @@ class Config:
             f"must divide train.n_envs={self.train.n_envs} (each worker process runs n_envs/n_workers envs)",
         )
         _require(
-            self.ppo.residual_std_init is None or (self.method.name == "cpg_mod" and not self.algo.off_policy),
+            self.ppo.residual_std_init is None or (METHODS[self.method.name].has_residuals and not self.algo.off_policy),
             "ppo.residual_std_init",
             f"only PPO with method=cpg_mod has residuals to start (method={self.method.name}, algo={self.algo.name}); "
             "set it to null",

@@ -17,12 +17,13 @@ in [0, 1] -> -r + 2 r a, the thesis code's, so a zero action adds -r) or ``centr
 
 from __future__ import annotations
 
-from typing import Optional
+from typing import Callable, Optional
 
 import numpy as np
 
 from gaitlab import cpg
 from gaitlab.config import CPGConfig, MethodConfig
+from gaitlab.methods import MethodSpec, method_spec
 from gaitlab.sim.robot import STAND_POSE_RAD
 
 UNIT_LOW, UNIT_HIGH = -1.0, 1.0
@@ -63,12 +64,18 @@ def cpg_action_box(cpg_cfg: CPGConfig, mapping: str) -> tuple[np.ndarray, np.nda
 
 
 class ActionModel:
-    """Base class: an action in the Box [low, high] -> 8 motor targets (rad, URDF space)."""
+    """Base class: an action in the Box [low, high] -> 8 motor targets (rad, URDF space).
+    Subclasses are built from ``(method, cpg_cfg, dt_s)`` and registered with :func:`registered`."""
 
-    action_dim: int = 0
+    spec: MethodSpec  # set by @registered: the action layout of gaitlab.methods
     cpg: Optional[cpg.CPG] = None
     low: np.ndarray
     high: np.ndarray
+
+    @property
+    def action_dim(self) -> int:
+        """Length of the action vector (the registered layout's)."""
+        return self.spec.action_dim
 
     def reset(self, cpg_params: Optional[np.ndarray]) -> np.ndarray:
         """Start an episode; returns the motor targets to place the joints at."""
@@ -83,12 +90,25 @@ class ActionModel:
         raise NotImplementedError
 
 
+ACTION_MODELS: dict[str, type[ActionModel]] = {}
+
+
+def registered(name: str) -> Callable[[type[ActionModel]], type[ActionModel]]:
+    """Class decorator: ``cls`` is the action model of method ``name`` (a row of gaitlab.methods)."""
+
+    def register(cls: type[ActionModel]) -> type[ActionModel]:
+        cls.spec = method_spec(name)
+        ACTION_MODELS[name] = cls
+        return cls
+
+    return register
+
+
+@registered("direct")
 class DirectActions(ActionModel):
     """PPO picks the 8 hip/knee targets directly, within Table 3.4's motor ranges."""
 
-    action_dim = 8
-
-    def __init__(self, method: MethodConfig) -> None:
+    def __init__(self, method: MethodConfig, cpg_cfg: CPGConfig, dt_s: float) -> None:
         self.motor_low = np.array([method.hip_range_rad[0]] * 4 + [method.knee_range_rad[0]] * 4)
         self.motor_high = np.array([method.hip_range_rad[1]] * 4 + [method.knee_range_rad[1]] * 4)
         self.mapping = method.action_mapping
@@ -112,12 +132,11 @@ class DirectActions(ActionModel):
         return normalize(self.initial_targets, self.motor_low, self.motor_high)
 
 
+@registered("cpg")
 class CPGActions(ActionModel):
     """PPO picks the 7 CPG parameters (Table 3.5), smoothed by Eq 3.2, fed to Eqs 3.4-3.10."""
 
-    action_dim = 7
-
-    def __init__(self, cpg_cfg: CPGConfig, method: MethodConfig, dt_s: float) -> None:
+    def __init__(self, method: MethodConfig, cpg_cfg: CPGConfig, dt_s: float) -> None:
         self.param_low, self.param_high = cpg_param_bounds(cpg_cfg)
         self.mapping = method.action_mapping
         self.param_action_low, self.param_action_high = cpg_action_box(cpg_cfg, self.mapping)
@@ -142,8 +161,8 @@ class CPGActions(ActionModel):
     def target_params(self, action: np.ndarray) -> np.ndarray:
         """The 7 CPG-parameter targets (f in Hz, angles in rad) an action commands."""
         if self.mapping == "affine":
-            return rescale(action[:7], self.param_low, self.param_high)
-        params = clip_box(action[:7], self.param_action_low, self.param_action_high)
+            return rescale(action[self.spec.cpg_block], self.param_low, self.param_high)
+        params = clip_box(action[self.spec.cpg_block], self.param_action_low, self.param_action_high)
         params[0] = self._freq_low + params[0] * self._freq_span
         return params
 
@@ -172,13 +191,12 @@ def zero_residual_action(residual_mapping: str) -> np.ndarray:
     return np.full(8, 0.5 if residual_mapping == "code" else 0.0)
 
 
+@registered("cpg_mod")
 class ModulatedCPGActions(CPGActions):
     """``cpg_mod``: the 7 CPG parameters plus 8 residuals in [-residual_rad, residual_rad]."""
 
-    action_dim = 15
-
-    def __init__(self, cpg_cfg: CPGConfig, method: MethodConfig, dt_s: float) -> None:
-        super().__init__(cpg_cfg, method, dt_s)
+    def __init__(self, method: MethodConfig, cpg_cfg: CPGConfig, dt_s: float) -> None:
+        super().__init__(method, cpg_cfg, dt_s)
         self.residual_rad = method.residual_rad
         self.residual_mapping = method.residual_mapping
         res_low = 0.0 if self.residual_mapping == "code" else UNIT_LOW
@@ -188,9 +206,9 @@ class ModulatedCPGActions(CPGActions):
     def residuals(self, action: np.ndarray) -> np.ndarray:
         """The 8 motor residuals (rad) an action commands."""
         if self.residual_mapping == "code":
-            a = np.minimum(np.maximum(action[7:15], 0.0), 1.0)
+            a = np.minimum(np.maximum(action[self.spec.residual_block], 0.0), 1.0)
             return self.residual_rad * (2.0 * a - 1.0)
-        return self.residual_rad * clip_unit(action[7:15])
+        return self.residual_rad * clip_unit(action[self.spec.residual_block])
 
     def targets(self, action: np.ndarray) -> np.ndarray:
         motor = super().targets(action)
@@ -205,11 +223,8 @@ class ModulatedCPGActions(CPGActions):
 
 
 def make_action_model(method: MethodConfig, cpg_cfg: CPGConfig, dt_s: float) -> ActionModel:
-    """The action model named by ``method.name``."""
-    if method.name == "direct":
-        return DirectActions(method)
-    if method.name == "cpg":
-        return CPGActions(cpg_cfg, method, dt_s)
-    if method.name == "cpg_mod":
-        return ModulatedCPGActions(cpg_cfg, method, dt_s)
-    raise ValueError(f"method.name: unknown method {method.name!r}; choose direct, cpg or cpg_mod")
+    """The action model registered for ``method.name``."""
+    if method.name not in ACTION_MODELS:
+        raise ValueError(f"method.name: no action model is registered for {method.name!r}; "
+                         f"registered: {', '.join(ACTION_MODELS)}")
+    return ACTION_MODELS[method.name](method, cpg_cfg, dt_s)

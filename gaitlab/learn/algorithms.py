@@ -17,6 +17,7 @@ from stable_baselines3.common.vec_env import VecNormalize
 
 from gaitlab.config import Config
 from gaitlab.envs.actions import zero_residual_action
+from gaitlab.methods import METHODS
 
 Model = Union[PPO, SAC, TD3]
 ALGORITHM_CLASSES = {"ppo": PPO, "sac": SAC, "td3": TD3}
@@ -33,16 +34,15 @@ def discount(cfg: Config) -> float:
     return cfg.algo.gamma if cfg.algo.off_policy else cfg.ppo.gamma
 
 
-RESIDUAL_ENTRIES = slice(7, 15)  # cpg_mod's action: 7 CPG parameters, then the 8 residuals
 
 
-def start_residuals_at_zero(model: PPO, zero_residual_action: np.ndarray, std: float) -> None:
+def start_residuals_at_zero(model: PPO, entries: slice, zero_residual_action: np.ndarray, std: float) -> None:
     """A fresh cpg_mod policy whose residual entries have mean ``zero_residual_action`` (the
     action head's bias; its weights are SB3's small orthogonal init, so the mean starts there
-    for every observation) and std ``std`` (``ppo.residual_std_init``)."""
+    for every observation) and std ``std`` (``ppo.residual_std_init``); ``entries`` are the action's residual block."""
     with torch.no_grad():
-        model.policy.action_net.bias[RESIDUAL_ENTRIES] = torch.as_tensor(zero_residual_action, dtype=torch.float32)
-        model.policy.log_std[RESIDUAL_ENTRIES] = math.log(std)
+        model.policy.action_net.bias[entries] = torch.as_tensor(zero_residual_action, dtype=torch.float32)
+        model.policy.log_std[entries] = math.log(std)
 
 
 def build_ppo(cfg: Config, venv: VecNormalize) -> PPO:
@@ -71,7 +71,8 @@ def build_ppo(cfg: Config, venv: VecNormalize) -> PPO:
         verbose=0,
     )
     if ppo.residual_std_init is not None:
-        start_residuals_at_zero(model, zero_residual_action(cfg.method.residual_mapping), ppo.residual_std_init)
+        start_residuals_at_zero(model, METHODS[cfg.method.name].residual_block,
+                                zero_residual_action(cfg.method.residual_mapping), ppo.residual_std_init)
     return model
 
 

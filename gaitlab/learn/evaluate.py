@@ -31,6 +31,7 @@ from gaitlab import cpg
 from gaitlab.config import Config, ConfigError, complete_saved_config, to_config
 from gaitlab.envs.locomotion import LocomotionEnv
 from gaitlab.learn.algorithms import Model, algorithm_class
+from gaitlab.methods import METHODS
 from gaitlab.runs import TRIAL_COLUMNS, RunPaths, checkpoint_choice, checkpoint_steps, read_meta, summarize_trials
 from gaitlab.sim.robot import MOTOR_NAMES
 from gaitlab.workers import map_in_workers
@@ -247,18 +248,18 @@ class WithoutLatent:
 
 
 class WithoutResiduals:
-    """``act`` with its 8 residual entries replaced by the ones that command none
+    """``act`` with its residual entries replaced by the ones that command none
     (``eval.residuals=zero``): PPO+CPG+mod's CPG parameters alone drive the legs."""
 
-    def __init__(self, act: ActionFn, zero_residual_action: np.ndarray) -> None:
-        self.act, self.zero = act, zero_residual_action
+    def __init__(self, act: ActionFn, entries: slice, zero_residual_action: np.ndarray) -> None:
+        self.act, self.entries, self.zero = act, entries, zero_residual_action
 
     def start_trial(self) -> None:
         restart_schedule(self.act)
 
     def __call__(self, obs: np.ndarray) -> np.ndarray:
         action = np.array(self.act(obs), dtype=np.float64, copy=True)
-        action[..., 7:15] = self.zero
+        action[..., self.entries] = self.zero
         return action
 
 
@@ -281,7 +282,8 @@ class TrialRunner:
         if cfg.eval.latent == "mean":
             self.act = WithoutLatent(self.act, cfg.env.latent_dim)
         if cfg.eval.residuals == "zero":
-            self.act = WithoutResiduals(self.act, self.env.actions.zero_residual_action())
+            self.act = WithoutResiduals(self.act, METHODS[cfg.method.name].residual_block,
+                                        self.env.actions.zero_residual_action())
         self.seed_base = cfg.eval.seed_base
 
     def __call__(self, trial: int):
@@ -379,7 +381,7 @@ def evaluation_env(cfg: Config):
     if cfg.eval.latent != "live" and not env_cfg.vision:
         raise ConfigError(f"eval.latent={cfg.eval.latent}: the run has no vision (env.vision=false), so no latent "
                           f"to hold or blank; use eval.latent=live")
-    if cfg.eval.residuals != "policy" and cfg.method.name != "cpg_mod":
+    if cfg.eval.residuals != "policy" and not METHODS[cfg.method.name].has_residuals:
         raise ConfigError(f"eval.residuals={cfg.eval.residuals}: method {cfg.method.name} has no residuals "
                           f"(only cpg_mod does); use eval.residuals=policy")
     if cfg.eval.latent == "reset_only":

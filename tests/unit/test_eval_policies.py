@@ -191,7 +191,7 @@ def test_zero_residuals_keep_the_cpg_part_of_the_action_and_command_no_residual(
     actions = make_action_model(cfg.method, cfg.cpg, 0.002)
     raw = np.random.default_rng(0).uniform(-1.0, 1.0, (1, 15))
     assert np.abs(actions.residuals(raw[0])).max() > 0.01  # the policy's own residuals are not zero
-    wrapped = WithoutResiduals(lambda obs: raw, actions.zero_residual_action())(np.zeros((1, 3)))
+    wrapped = WithoutResiduals(lambda obs: raw, actions.spec.residual_block, actions.zero_residual_action())(np.zeros((1, 3)))
     np.testing.assert_array_equal(wrapped[:, :7], raw[:, :7])
     np.testing.assert_array_equal(actions.residuals(wrapped[0]), np.zeros(8))
     assert np.abs(actions.residuals(raw[0])).max() > 0.01  # the caller's action is left alone
