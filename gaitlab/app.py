@@ -208,11 +208,20 @@ def _hydra_main(dict_cfg: DictConfig) -> Optional[float]:
         cfg = to_config(dict_cfg)
         return run_task(cfg)
     except ConfigError as error:
-        print(f"gaitlab: config error: {error}", file=sys.stderr)
+        report_error(f"gaitlab: config error: {error}")
         sys.exit(2)
     except WorkerError as error:
-        log.error(f"gaitlab: {error}")  # the run's gaitlab.log keeps it too
+        report_error(f"gaitlab: {error}")
         sys.exit(1)
+
+
+def report_error(message: str) -> None:
+    """``message`` on stderr and in the job's log files (a run's ``gaitlab.log``), without a traceback."""
+    print(message, file=sys.stderr)
+    record = log.makeRecord(log.name, logging.ERROR, __file__, 0, message, None, None)
+    for handler in logging.getLogger().handlers:
+        if isinstance(handler, logging.FileHandler):
+            handler.handle(record)
 
 
 def main() -> None:
