@@ -17,6 +17,7 @@ from scipy import stats
 
 from analysis import collect
 from analysis.collect import Run
+from analysis.labels import method_label, method_rank
 from gaitlab import runs
 
 REFERENCE_VARIANT = "default"
@@ -39,7 +40,7 @@ class AblationGroup:
 
     @property
     def label(self) -> str:
-        return f"{self.variant} / {collect.METHOD_LABELS.get(self.method, self.method)}"
+        return f"{self.variant} / {method_label(self.method)}"
 
 
 def ablation_groups(loaded: Sequence[Run]) -> dict[str, list[AblationGroup]]:
@@ -60,9 +61,8 @@ def ablation_groups(loaded: Sequence[Run]) -> dict[str, list[AblationGroup]]:
                       f"({seeds[run.seed].name}, {run.name}); keeping the first", file=sys.stderr)
             continue
         seeds[run.seed] = run
-    order = {m: i for i, m in enumerate(collect.METHODS)}
     grouped: dict[str, list[AblationGroup]] = {}
-    for key in sorted(buckets, key=lambda k: (k[0], k[1] != REFERENCE_VARIANT, k[1], order.get(k[2], 9), k[3], k[4],
+    for key in sorted(buckets, key=lambda k: (k[0], k[1] != REFERENCE_VARIANT, k[1], method_rank(k[2]), k[3], k[4],
                                               budget_order(k[5]))):
         seeds = buckets[key]
         grouped.setdefault(key[0], []).append(
@@ -186,7 +186,7 @@ def ablation_markdown(experiment: str, rows: list[dict[str, Any]], baseline: Opt
         differs = r["differs_in"] or ("—" if r["has_reference"] or r["variant"] == REFERENCE_VARIANT
                                       else "no default run to compare (see conf/ablation/)")
         fisher = "—" if differs == "—" else _fmt(r["reward_seeds_fisher_p_vs_default"], 2)
-        body.append([r["variant"], collect.METHOD_LABELS.get(r["method"], r["method"]), differs,
+        body.append([r["variant"], method_label(r["method"]), differs,
                      f"{r['policy']}, {r['model']} model", r["seeds"], r["timesteps"],
                      f"{_fmt(r['final_ep_rew_mean'])} / {_fmt(r['best_ep_rew_mean'])}", _fmt(r["final_ep_len_mean"]),
                      reached, fisher, pose, _fmt(r["mean_abs_final_y_m"], 2), success])
@@ -230,10 +230,9 @@ def baseline_groups(experiment: str, groups: Sequence[AblationGroup], loaded: Se
                   f"{run.name}); keeping the first", file=sys.stderr)
             continue
         seeds[run.seed] = run
-    order = {m: i for i, m in enumerate(collect.METHODS)}
     return [AblationGroup(experiment, REFERENCE_VARIANT, *key[:3], runs=[seeds[s] for s in sorted(seeds)], budget=key[3])
             for key, seeds in sorted(buckets.items(),
-                                     key=lambda kv: (order.get(kv[0][0], 9), kv[0][1:3], budget_order(kv[0][3])))]
+                                     key=lambda kv: (method_rank(kv[0][0]), kv[0][1:3], budget_order(kv[0][3])))]
 
 
 def build_ablation_tables(loaded: Sequence[Run], reward_threshold: float) -> list[tuple[str, str, list[dict[str, Any]]]]:

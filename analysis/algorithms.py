@@ -14,6 +14,7 @@ from typing import Any, Optional, Sequence
 
 from analysis import collect
 from analysis.collect import Group, Run
+from analysis.labels import algo_label
 from analysis.formatting import fmt, fmt_ci, fmt_int, fmt_success, markdown_table
 
 # fields of make_tables.rl_row carried over unchanged
@@ -121,7 +122,7 @@ def algorithms_markdown(rows: Sequence[dict[str, Any]]) -> str:
                           fmt_int(r[f"{name}_timesteps"]) if reached else "never",
                           fmt_int(r[f"{name}_wall_clock_s"]) if reached else "N/A"]
         body.append([
-            r["table"], r["env"], r["label"], collect.ALGO_LABELS.get(r["algo"], r["algo"]),
+            r["table"], r["env"], r["label"], algo_label(r["algo"]),
             f"{r['policy']}, {r['model']} model", r["seeds"], str(r["trials"]), fmt_success(r),
             fmt_ci(r["mean_final_x_m"], r["mean_final_x_m_ci_low"], r["mean_final_x_m_ci_high"], r["n_seeds"]),
             fmt_ci(r["mean_goal_time_s"], r["mean_goal_time_s_ci_low"], r["mean_goal_time_s_ci_high"],
@@ -200,7 +201,7 @@ def verdict_sentence(table: str, method: str, verdicts: Sequence[dict[str, Any]]
            f"{first['ppo_trials']} trials, {fmt(first['ppo_mean_final_x_m'])} m, after {fmt_int(first['ppo_train_timesteps'])} "
            f"steps / {fmt_int(first['ppo_train_seconds'])} s")
     others = "; ".join(
-        f"{collect.ALGO_LABELS.get(v['algo'], v['algo'])} {_pct(v['success_rate'])} of {v['trials']} ({v['policy']}), "
+        f"{algo_label(v['algo'])} {_pct(v['success_rate'])} of {v['trials']} ({v['policy']}), "
         f"{fmt(v['mean_final_x_m'])} m, after {fmt_int(v['train_timesteps'])} steps / {fmt_int(v['train_seconds'])} s"
         for v in verdicts)
     head = f"**{table}, {method}** ({first['env']}): {ppo}; {others}."
@@ -209,7 +210,7 @@ def verdict_sentence(table: str, method: str, verdicts: Sequence[dict[str, Any]]
         lead = "farther than" if far["mean_final_x_m"] > first["ppo_mean_final_x_m"] else "short of"
         return (f"{head} PPO's success rate is 0 %, which every algorithm matches before training, so none is "
                 f"faster to it. By mean final pose the farthest other algorithm, "
-                f"{collect.ALGO_LABELS.get(far['algo'], far['algo'])}, ends {lead} PPO with "
+                f"{algo_label(far['algo'])}, ends {lead} PPO with "
                 f"{fmt(far['train_timesteps'] / first['ppo_train_timesteps'])}x its steps and "
                 f"{fmt(far['train_seconds'] / first['ppo_train_seconds'])}x its wall-clock.")
     reached = [v for v in verdicts if v["reaches_ppo_rate"]]
@@ -217,10 +218,9 @@ def verdict_sentence(table: str, method: str, verdicts: Sequence[dict[str, Any]]
         return f"{head} No other algorithm reaches PPO's success rate within its budget."
     steps = min(reached, key=lambda v: v["train_timesteps"])
     clock = min(reached, key=lambda v: v["train_seconds"])
-    name = collect.ALGO_LABELS.get
-    return (f"{head} Reaching PPO's rate in the fewest steps: {name(steps['algo'], steps['algo'])} "
+    return (f"{head} Reaching PPO's rate in the fewest steps: {algo_label(steps['algo'])} "
             f"(at most {fmt_int(steps['train_timesteps'])}); in the least wall-clock: "
-            f"{name(clock['algo'], clock['algo'])} (at most {fmt_int(clock['train_seconds'])} s).")
+            f"{algo_label(clock['algo'])} (at most {fmt_int(clock['train_seconds'])} s).")
 
 
 def verdicts_markdown(verdicts: Sequence[dict[str, Any]]) -> str:

@@ -24,27 +24,12 @@ import pandas as pd
 from scipy import stats
 
 from gaitlab import runs
+from analysis.labels import ALGOS, method_label, method_rank
 from gaitlab.config import EXECUTION_ONLY_KEYS, complete_saved_config
 
 REPO = Path(__file__).resolve().parent.parent
 DEFAULT_ROOTS = (REPO / "multirun",)
 DEFAULT_OUT = REPO / "analysis" / "out"
-
-METHODS = ("direct", "cpg", "cpg_mod")
-ALGOS = ("ppo", "sac", "td3")  # the thesis's PPO first, then the extensions (conf/algo/)
-ALGO_LABELS = {"ppo": "PPO", "sac": "SAC", "td3": "TD3"}
-METHOD_SUFFIXES = {"direct": "", "cpg": "+CPG", "cpg_mod": "+CPG+mod"}
-
-
-def method_label(method: str, algo: str = "ppo") -> str:
-    """The thesis's name of a method trained by ``algo`` ("PPO+CPG+mod", "SAC+CPG"); other
-    keys (VAE rows) as they are."""
-    if method not in METHOD_SUFFIXES:
-        return method
-    return ALGO_LABELS.get(algo, algo.upper()) + METHOD_SUFFIXES[method]
-
-
-METHOD_LABELS = {method: method_label(method) for method in METHODS}
 
 BOOTSTRAP_RESAMPLES = 9999
 BOOTSTRAP_SEED = 20240613  # fixed: the golden test needs identical intervals on every machine
@@ -420,12 +405,11 @@ def group_runs(all_runs: Iterable[Run], training_only: bool = False) -> dict[str
             continue
         key = str(run.get("vae.name")) if table == "table_3_2" else str(run.get("method.name"))
         members.setdefault((table, key, run.algo), []).append(run)
-    method_order = {m: i for i, m in enumerate(METHODS)}
     algo_order = {a: i for i, a in enumerate(ALGOS)}
 
     def row_order(member: tuple[str, str, str]) -> tuple:
         table, key, algo = member
-        return table, method_order.get(key, 99), key, algo_order.get(algo, 99), algo
+        return table, method_rank(key), key, algo_order.get(algo, 99), algo
 
     grouped: dict[str, list[Group]] = {}
     for table, key, algo in sorted(members, key=row_order):

@@ -20,8 +20,9 @@ from typing import Any, Callable, Optional, Sequence
 import numpy as np
 import pandas as pd
 
-from analysis.collect import Group, Run, method_label
+from analysis.collect import Group, Run
 from analysis.formatting import fmt, markdown_table
+from analysis.labels import method_label, uses_cpg
 from gaitlab import cpg
 from gaitlab.config import CPGConfig
 from gaitlab.runs import RunPaths
@@ -29,7 +30,6 @@ from gaitlab.runs import RunPaths
 SETTLE_S = 2.0  # the start gait is random (cpg.init_ranges); by 2 s the policy's gait has taken over
 BOUND_FRACTION = 0.02
 ON_BOUND_SHARE = 0.5
-CPG_METHODS = ("cpg", "cpg_mod")
 
 
 def settled(trace: pd.DataFrame) -> pd.DataFrame:
@@ -53,7 +53,7 @@ def parameters_on_bounds(steps: pd.DataFrame, low: np.ndarray, high: np.ndarray)
 
 def has_cpg_trace(run: Run) -> bool:
     """Whether ``run`` is a CPG run whose evaluation kept its recorded trial (trace.csv)."""
-    return run.get("method.name") in CPG_METHODS and (RunPaths(run.root).eval_dir(run.evaluation) / "trace.csv").exists()
+    return uses_cpg(run.get("method.name")) and (RunPaths(run.root).eval_dir(run.evaluation) / "trace.csv").exists()
 
 
 def untraced_evaluations(groups: Sequence[Group], env: Optional[str] = None) -> list[str]:
@@ -62,7 +62,7 @@ def untraced_evaluations(groups: Sequence[Group], env: Optional[str] = None) -> 
     clone's gait tables leave those rows out (re-evaluating the run writes the trace again).
     ``env``: only runs of that ``env.name``."""
     return sorted({evaluation_label(run) for group in groups for run in group.runs
-                   if run.get("method.name") in CPG_METHODS and env in (None, run.get("env.name"))
+                   if uses_cpg(run.get("method.name")) and env in (None, run.get("env.name"))
                    and (RunPaths(run.root).eval_dir(run.evaluation) / "trials.csv").exists()
                    and not has_cpg_trace(run)})
 
@@ -107,7 +107,7 @@ def carried_row(run: Run, table: str, label: str, previous: dict[str, dict[str, 
                 check: Callable[[Run, dict[str, Any]], bool]) -> Optional[dict[str, Any]]:
     """The previous build's row of a CPG evaluation that has its trials but no trace here, when
     ``check(run, row)`` accepts it (None otherwise); its table and label are the current ones."""
-    if run.get("method.name") not in CPG_METHODS or has_cpg_trace(run):
+    if not uses_cpg(run.get("method.name")) or has_cpg_trace(run):
         return None
     if not (RunPaths(run.root).eval_dir(run.evaluation) / "trials.csv").exists():
         return None

@@ -34,10 +34,11 @@ if __package__ in (None, ""):  # run as a script: make `analysis` importable
 from analysis import ablation, collect, slope_screen, vision  # noqa: E402
 from analysis.collect import Group, Run  # noqa: E402
 from analysis.formatting import fmt_p, seeds_text  # noqa: E402
+from analysis.labels import method_colour, method_label  # noqa: E402
 from gaitlab import cpg  # noqa: E402  (pure numpy, no simulator: allowed in analysis/, DESIGN §1)
 from gaitlab import runs  # noqa: E402
+from gaitlab.methods import METHOD_NAMES  # noqa: E402
 
-METHOD_COLORS = {"direct": "tab:red", "cpg": "tab:blue", "cpg_mod": "tab:green"}
 ALGO_COLORS = {"ppo": "tab:green", "sac": "tab:purple", "td3": "tab:orange"}
 LEG_COLORS = {"FL": "tab:blue", "FR": "tab:orange", "BL": "tab:green", "BR": "tab:purple"}
 RAMP_GREY = "0.82"
@@ -68,7 +69,7 @@ def _save(fig: plt.Figure, path: Path) -> Path:
 
 
 def _color(group: Group) -> str:
-    return METHOD_COLORS.get(group.key, "tab:gray")
+    return method_colour(group.key)
 
 
 LINE_STYLES = ("-", "--", ":", "-.", (0, (5, 1, 1, 1, 1, 1)), (0, (1, 3)), (0, (8, 3)))
@@ -358,7 +359,7 @@ def _terrain_legend(trace: pd.DataFrame) -> list:
 
 def _trace_title(figure: str, what: str, run: Run, success: bool, env_words: str) -> str:
     status = "successful trial" if success else "no successful trial: the longest one"
-    method = collect.method_label(str(run.get("method.name")), run.algo)
+    method = method_label(str(run.get("method.name")), run.algo)
     if method != "PPO+CPG+mod":
         status += "; no PPO+CPG+mod trial reached the goal"
     return f"Figure {figure}: {what}, {method}, {env_words}\n{run.name} ({status})"
@@ -459,7 +460,7 @@ def algorithm_curves(groups: Sequence[Group], path: Path) -> Path:
                     clock_ax.plot(clock["hours"], clock["reward"], color=color, lw=1.2, alpha=0.8,
                                   label=group.label if index == 0 else None)
         words = ENV_WORDS.get(table, table)
-        steps_ax.set_title(f"{collect.METHOD_LABELS.get(method, method)}, {words}", fontsize=10)
+        steps_ax.set_title(f"{method_label(method)}, {words}", fontsize=10)
         steps_ax.set_xlabel("timesteps")
         steps_ax.xaxis.set_major_formatter(EngFormatter(sep=""))
         steps_ax.set_ylabel("mean training episode reward")
@@ -640,7 +641,7 @@ def ablation_curves(loaded: Sequence[Run], path: Path) -> Path:
         if (group.experiment, group.variant, group.method, group.budget) not in seen:  # one curve per training config
             seen.add((group.experiment, group.variant, group.method, group.budget))
             unique.append(group)
-    methods = [m for m in collect.METHODS if any(g.method == m for g in unique)]
+    methods = [m for m in METHOD_NAMES if any(g.method == m for g in unique)]
     experiments = sorted({g.experiment for g in unique})
     envs = {g.experiment: str(g.runs[0].get("env.name")) for g in unique}  # a sweep trains in one env
     variants = sorted({g.variant for g in unique}, key=lambda v: (v != ablation.REFERENCE_VARIANT, v))
@@ -666,7 +667,7 @@ def ablation_curves(loaded: Sequence[Run], path: Path) -> Path:
                     label=f"{group.variant}{budget} ({len(stacked)} seed{'s' if len(stacked) > 1 else ''})")
             if len(stacked) > 1:
                 ax.fill_between(grid, stacked.min(axis=0), stacked.max(axis=0), color=colors[group.variant], alpha=0.15, lw=0)
-        ax.set_title(f"{experiment}: {collect.METHOD_LABELS.get(method, method)}, {env} environment")
+        ax.set_title(f"{experiment}: {method_label(method)}, {env} environment")
         ax.set_xlabel("timesteps")
         ax.xaxis.set_major_formatter(EngFormatter(sep=""))
         ax.legend(loc="upper left", fontsize=8)

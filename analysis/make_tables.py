@@ -53,6 +53,7 @@ if __package__ in (None, ""):  # run as a script: make `analysis` importable
 from analysis import (ablation, algorithms, collect, falls, gaits, pairs, robustness, slope_screen,  # noqa: E402
                       terrain_gaits, training_episodes, vision)
 from analysis.collect import Group, TableSpec  # noqa: E402
+from analysis.labels import algo_label  # noqa: E402
 from analysis.formatting import (  # noqa: E402
     fmt, fmt_ci, fmt_int, fmt_range, fmt_success, markdown_table, provenance, seeds_text, several_algorithms,
     without_single_algorithm,
@@ -97,7 +98,7 @@ def with_algorithm_column(rows: Sequence[dict[str, Any]], headers: list[str],
     algorithms; unchanged otherwise."""
     if not several_algorithms(rows):
         return headers, body
-    labels = [collect.ALGO_LABELS.get(r["algo"], r["algo"]) for r in rows]
+    labels = [algo_label(r["algo"]) for r in rows]
     return ([headers[0], "Algorithm", *headers[1:]],
             [[cells[0], label, *cells[1:]] for cells, label in zip(body, labels)])
 

@@ -14,6 +14,7 @@ from typing import Any, Optional, Sequence
 from analysis import collect
 from analysis.collect import Run
 from analysis.formatting import fmt, markdown_table
+from analysis.labels import method_label
 
 # issue-13 preset -> the thesis-table experiment its runs are paired with
 PAIRED_WITH = {"energy_plain": "table_4_3", "robust_plain": "table_4_3", "robust_slope": "table_4_7",
@@ -80,7 +81,7 @@ def paired_markdown(rows: Sequence[dict[str, Any]]) -> str:
     """Markdown of the paired table: default -> variant for each seed and policy."""
     headers = ["Preset", "Paired with", "Method", "Seed", "Policy", "Success: default → preset",
                "Goal time [s]: default → preset", "Median CoT: default → preset", "CoT change"]
-    body = [[r["experiment"], r["paired_with"], collect.method_label(r["method"], r["algo"]), str(r["seed"]), r["policy"],
+    body = [[r["experiment"], r["paired_with"], method_label(r["method"], r["algo"]), str(r["seed"]), r["policy"],
              f"{_percent(r['success_rate_default'])} → {_percent(r['success_rate_variant'])}",
              f"{fmt(r['goal_time_s_default'])} → {fmt(r['goal_time_s_variant'])}",
              f"{fmt(r['cost_of_transport_default'])} → {fmt(r['cost_of_transport_variant'])}",

@@ -15,6 +15,7 @@ import pandas as pd
 from analysis import collect
 from analysis.collect import Run
 from analysis.formatting import fmt
+from analysis.labels import method_label, method_rank
 from gaitlab import runs
 
 NOMINAL = "nominal"
@@ -84,7 +85,7 @@ def robustness_rows(loaded: Sequence[Run], by_seed: bool = False) -> list[dict[s
             buckets.setdefault(key, []).append(trials)
             seeds.setdefault(key, set()).add(run.seed)
     rows = []
-    for key in sorted(buckets, key=lambda k: (k[0], collect.METHODS.index(k[1]) if k[1] in collect.METHODS else 9,
+    for key in sorted(buckets, key=lambda k: (k[0], method_rank(k[1]),
                                               k[2], k[6] or 0, k[3] != NOMINAL, k[3], k[5])):
         frames = buckets[key]
         final_x = [float(t["final_x_m"].mean()) for t in frames]
@@ -114,7 +115,7 @@ def robustness_markdown(rows: list[dict[str, Any]]) -> str:
             pose += f" [{r['mean_final_x_m_ci_low']:.2f}, {r['mean_final_x_m_ci_high']:.2f}]"
         success = (f"{100 * r['success_rate']:.0f}% ({r['successes']}/{r['trials']}) "
                    f"[{100 * r['success_rate_ci_low']:.0f}%, {100 * r['success_rate_ci_high']:.0f}%]")
-        lines.append("| " + " | ".join([r["table"], collect.METHOD_LABELS.get(r["method"], r["method"]), r["trained_with"],
+        lines.append("| " + " | ".join([r["table"], method_label(r["method"]), r["trained_with"],
                                          r["evaluation"], r["evaluated_with"], r["policy"], r["seeds"], str(r["trials"]),
                                          pose, success, fmt(r["median_cost_of_transport"])]) + " |")
     note = ("Each run's nominal evaluation (as trained) beside its robustness evaluations (task=evaluate eval.tag=...); "
@@ -132,7 +133,7 @@ def robustness_pivot_markdown(rows: list[dict[str, Any]], title: str = "Robustne
     columns = [NOMINAL] + sorted({r["evaluation"] for r in rows} - {NOMINAL})
     lines: dict[tuple, dict[str, str]] = {}
     for r in rows:
-        key = (r["table"], collect.METHOD_LABELS.get(r["method"], r["method"]), r["trained_with"], r["policy"], r["seeds"])
+        key = (r["table"], method_label(r["method"]), r["trained_with"], r["policy"], r["seeds"])
         lines.setdefault(key, {})[r["evaluation"]] = (f"{100 * r['success_rate']:.0f} % "
                                                        f"({fmt(r['mean_final_x_m'], 1)} m, n={r['trials']})")
     headers = ["Table", "Method", "Trained with", "Policy", "Seeds", *columns]

@@ -16,9 +16,10 @@ from typing import Any, Collection, Optional, Sequence
 import numpy as np
 import pandas as pd
 
-from analysis.collect import Group, Run, method_label
+from analysis.collect import Group, Run
 from analysis.falls import FLAT, RAMP
 from analysis.formatting import fmt, markdown_table
+from analysis.labels import method_label
 from analysis.gaits import (carried_mark, carried_row, cpg_bounds, evaluation_label, has_cpg_trace, rows_for,
                             run_dir_label, settled, untraced_note)
 from gaitlab import cpg

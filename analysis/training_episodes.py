@@ -17,6 +17,7 @@ from typing import Any, Sequence
 from analysis import collect
 from analysis.collect import Run
 from analysis.formatting import fmt, fmt_int, markdown_table
+from analysis.labels import method_label
 from gaitlab import runs
 
 BUCKET_STEPS = 500_000
@@ -61,7 +62,7 @@ def episodes_markdown(rows: Sequence[dict[str, Any]], bucket_steps: int = BUCKET
     """Markdown of :func:`episode_rows`."""
     headers = ["Run", "Method", "Timesteps", "Episodes", "Mean length [steps]", "Mean return", "Mean final x [m]",
                "Farthest [m]", "Reached 10 m", "Fell"]
-    body = [[r["run"], collect.METHOD_LABELS.get(r["method"], str(r["method"])),
+    body = [[r["run"], method_label(str(r["method"])),
              f"{r['from_timesteps'] / 1e6:g}-{r['to_timesteps'] / 1e6:g}M", fmt_int(r["episodes"]),
              fmt_int(r["mean_length_steps"]), fmt_int(r["mean_return"]), fmt(r["mean_final_x_m"]),
              fmt(r["max_final_x_m"]), f"{100 * r['reached_goal_share']:.0f} %", f"{100 * r['fell_share']:.0f} %"]
