@@ -15,6 +15,7 @@ from typing import Any, Optional, Sequence
 from analysis import collect
 from analysis.collect import Group, Run
 from analysis.labels import algo_label
+from analysis.thesis import TABLES
 from analysis.formatting import fmt, fmt_ci, fmt_int, fmt_success, markdown_table
 
 # fields of make_tables.rl_row carried over unchanged
@@ -77,7 +78,7 @@ def algorithm_row(group: Group, evaluation: dict[str, Any], reward: float, thres
                   window: int) -> dict[str, Any]:
     """One row: the table row's evaluation numbers, then training cost over the group's seeds."""
     speeds = [speed for speed in map(steps_per_second, group.runs) if speed is not None]
-    spec = collect.TABLES[group.table]
+    spec = TABLES[group.table]
     return {
         "table": group.table,
         "env": spec.env,

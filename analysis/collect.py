@@ -25,6 +25,7 @@ from scipy import stats
 
 from gaitlab import runs
 from analysis.labels import ALGOS, method_label, method_rank
+from analysis.thesis import RL_TABLES
 from gaitlab.config import EXECUTION_ONLY_KEYS, complete_saved_config
 
 REPO = Path(__file__).resolve().parent.parent
@@ -35,52 +36,6 @@ BOOTSTRAP_RESAMPLES = 9999
 BOOTSTRAP_SEED = 20240613  # fixed: the golden test needs identical intervals on every machine
 CONFIDENCE = 0.95
 
-
-@dataclass(frozen=True)
-class TableSpec:
-    """One of the thesis's results tables and where its runs come from."""
-
-    key: str
-    title: str
-    env: str
-    ppo: str
-    command: str
-    # thesis numbers per method: (mean final pose [m], mean goal time [s] or None, success rate)
-    thesis: dict[str, tuple[float, Optional[float], float]]
-
-
-RL_TABLES = (
-    TableSpec(
-        "table_4_3", "Table 4.3: performance metrics of 50 trials in the plain environment", "plain", "plain",
-        "python -m gaitlab --multirun experiment=table_4_3",
-        {"direct": (2.85, None, 0.00), "cpg": (9.88, 11.92, 0.98), "cpg_mod": (8.54, 9.72, 0.78)},
-    ),
-    TableSpec(
-        "table_4_5", "Table 4.5: performance metrics of 50 trials in the slope environment", "slope", "slope",
-        "python -m gaitlab --multirun experiment=table_4_5",
-        {"direct": (2.02, None, 0.00), "cpg": (8.97, 28.17, 0.56), "cpg_mod": (9.07, 21.02, 0.74)},
-    ),
-    TableSpec(
-        "table_4_7", "Table 4.7: performance metrics of 50 trials in the slope environment, smaller policy updates",
-        "slope", "slope_small",
-        "python -m gaitlab --multirun experiment=table_4_7",
-        # The text says 76 % for PPO+CPG; the table says 72 %. We quote the table.
-        {"direct": (0.22, None, 0.00), "cpg": (8.84, 23.76, 0.72), "cpg_mod": (9.58, 22.18, 0.86)},
-    ),
-)
-TABLES = {spec.key: spec for spec in RL_TABLES}
-
-VAE_COMMAND = "python -m gaitlab --multirun experiment=table_3_2   (after: python -m gaitlab task=collect env=slope)"
-# Table 3.2: learning rate, kld weight, batch size, output activation, lowest loss.
-THESIS_3_2 = (
-    (0.005, 0.00025, 32, "tanh", 4135.13),
-    (0.005, 0.001, 16, "tanh", 2188.98),
-    (0.005, 0.00025, 16, "tanh", 2169.08),
-    (0.005, 0.00025, 16, "sigmoid", 2123.24),
-    (0.0005, 0.00025, 16, "sigmoid", 1956.96),
-    (0.0005, 0.00025, 16, "tanh", 1945.38),
-    (0.005, 0.00025, 16, "tanh", 1684.79),
-)
 
 # Keys that may differ between runs pooled into one row: the seed and pure bookkeeping.
 # Sections a task never reads are ignored too (``rollout``, ``bench``, ``collect`` for
@@ -539,14 +494,3 @@ def vae_probe(run: Run) -> dict[str, Any]:
     or {} when none was run."""
     found = sorted(run.root.glob("probe-*.json"))
     return json.loads(found[0].read_text()) if found else {}
-
-
-def thesis_rows_3_2(run: Run) -> list[int]:
-    """Table 3.2 row numbers (1-7) this VAE run reproduces: by name, else by hyperparameters."""
-    name = str(run.get("vae.name", ""))
-    if name.startswith("table_3_2_row") and name[len("table_3_2_row"):].isdigit():
-        number = int(name[len("table_3_2_row"):])
-        if 1 <= number <= len(THESIS_3_2):
-            return [number]
-    wanted = (run.get("vae.lr"), run.get("vae.kld_weight"), run.get("vae.batch_size"), run.get("vae.output_activation"))
-    return [i + 1 for i, row in enumerate(THESIS_3_2) if tuple(row[:4]) == wanted]

@@ -35,6 +35,7 @@ from analysis import ablation, collect, slope_screen, vision  # noqa: E402
 from analysis.collect import Group, Run  # noqa: E402
 from analysis.formatting import fmt_p, seeds_text  # noqa: E402
 from analysis.labels import method_colour, method_label  # noqa: E402
+from analysis.thesis import TABLES, VAE_COMMAND  # noqa: E402
 from gaitlab import cpg  # noqa: E402  (pure numpy, no simulator: allowed in analysis/, DESIGN §1)
 from gaitlab import runs  # noqa: E402
 from gaitlab.methods import METHOD_NAMES  # noqa: E402
@@ -95,7 +96,7 @@ def best_vae_run(groups: Sequence[Group], need_png: bool = False) -> tuple[Run, 
                 best = (run, loss)
     if best is None:
         raise Skip(f"no finished VAE run{' with reconstructions.png' if need_png else ''}; "
-                   f"produce them with: {collect.VAE_COMMAND}")
+                   f"produce them with: {VAE_COMMAND}")
     return best
 
 
@@ -235,7 +236,7 @@ def reward_curves(groups: Sequence[Group], table: str, figure: str, path: Path) 
     """Mean training reward (rollout/ep_rew_mean) over seeds with a min-max band, per method."""
     groups = [g for g in groups if g.table == table]
     if not groups:
-        raise Skip(f"no finished {table} runs; produce them with: {collect.TABLES[table].command}")
+        raise Skip(f"no finished {table} runs; produce them with: {TABLES[table].command}")
     own, groups = _own_experiment_first(groups, table)  # the table's own sweep in front and first in the legend
     fig, ax = plt.subplots(figsize=(9.5, 4.8))
     plotted = 0
@@ -280,7 +281,7 @@ def final_position_histograms(groups: Sequence[Group], table: str, figure: str, 
     """One histogram per method of the evaluation trials' final x, trials pooled over seeds."""
     groups = [g for g in groups if g.table == table and all(runs.RunPaths(r.root).trials.exists() for r in g.runs)]
     if not groups:
-        raise Skip(f"no finished {table} runs; produce them with: {collect.TABLES[table].command}")
+        raise Skip(f"no finished {table} runs; produce them with: {TABLES[table].command}")
     own, groups = _own_experiment_first(groups, table)
     finals = [pd.concat([run.trials()["final_x_m"] for run in g.runs]).to_numpy() for g in groups]
     goal = float(groups[0].runs[0].get("env.goal_m", 10.0))
@@ -341,7 +342,7 @@ def best_trace(groups: Sequence[Group], tables: Sequence[str]) -> tuple[Run, pd.
                         run.name)
                 candidates.append((rank, run))
     if not candidates:
-        commands = " or ".join(collect.TABLES[t].command for t in tables)
+        commands = " or ".join(TABLES[t].command for t in tables)
         raise Skip(f"no finished cpg_mod run with eval/trace.csv; produce them with: {commands}")
     key, run = min(candidates, key=lambda c: c[0])
     return run, run.trace(), not key[0]

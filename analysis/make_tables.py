@@ -52,8 +52,9 @@ if __package__ in (None, ""):  # run as a script: make `analysis` importable
 
 from analysis import (ablation, algorithms, collect, falls, gaits, pairs, robustness, slope_screen,  # noqa: E402
                       terrain_gaits, training_episodes, vision)
-from analysis.collect import Group, TableSpec  # noqa: E402
+from analysis.collect import Group  # noqa: E402
 from analysis.labels import algo_label  # noqa: E402
+from analysis.thesis import RL_TABLES, VAE_COMMAND, TableSpec, reference_numbers, thesis_rows_3_2  # noqa: E402
 from analysis.formatting import (  # noqa: E402
     fmt, fmt_ci, fmt_int, fmt_range, fmt_success, markdown_table, provenance, seeds_text, several_algorithms,
     without_single_algorithm,
@@ -206,7 +207,7 @@ def vae_row(group: Group) -> dict[str, Any]:
         best_epochs.append(int(best["epoch"]))
         epochs.append(int(losses["epoch"].max()))
     first = group.runs[0]
-    rows = collect.thesis_rows_3_2(first)
+    rows = thesis_rows_3_2(first)
     probes = [probe for probe in map(collect.vae_probe, group.runs) if probe]
     ahead = [probe["labels"]["ramp_ahead"] for probe in probes]
     low, high = collect.bootstrap_ci(lowest)
@@ -226,7 +227,7 @@ def vae_row(group: Group) -> dict[str, Any]:
         "lowest_val_loss_thesis_def": collect.finite_mean(lowest),
         "lowest_val_loss_thesis_def_ci_low": low,
         "lowest_val_loss_thesis_def_ci_high": high,
-        "thesis_lowest_loss": ";".join(f"{collect.THESIS_3_2[r - 1][4]:.2f}" for r in rows),
+        "thesis_lowest_loss": ";".join(f"{reference_numbers().table_3_2[r - 1][4]:.2f}" for r in rows),
         "val_loss_per_image": collect.finite_mean(per_image),
         "val_loss_per_image_ci_low": p_low,
         "val_loss_per_image_ci_high": p_high,
@@ -409,16 +410,16 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
     vae_groups = grouped.get("table_3_2", [])
     title = "Table 3.2: VAE hyperparameters and their lowest validation loss"
     if vae_groups:
-        ordered = sorted(vae_groups, key=lambda g: (min(collect.thesis_rows_3_2(g.runs[0]) or [99]), g.key, g.split))
+        ordered = sorted(vae_groups, key=lambda g: (min(thesis_rows_3_2(g.runs[0]) or [99]), g.key, g.split))
         rows = [vae_row(g) for g in ordered]
         markdown = vae_markdown(rows)
     else:
-        rows, markdown = [], no_runs(title, collect.VAE_COMMAND)
+        rows, markdown = [], no_runs(title, VAE_COMMAND)
     write(out, "table_3_2", markdown, rows)
     sections.append(markdown)
 
     efficiency_sections, efficiency_rows, evaluated = [], [], []
-    for spec in collect.RL_TABLES:
+    for spec in RL_TABLES:
         groups = grouped.get(spec.key, [])
         if groups:
             rows = [rl_row(g, spec) for g in groups]

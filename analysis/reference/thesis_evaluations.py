@@ -26,24 +26,14 @@ import pandas as pd
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
 from analysis.formatting import markdown_table  # noqa: E402
+from analysis.labels import method_label  # noqa: E402
+from analysis.thesis import RL_TABLES  # noqa: E402
 
 CONTROL_DT_S = 1.0 / 500.0
 GOAL_M = 10.0
 # the recorded end position of a trial that reached the goal lies within 2.5 mm below 10 m (the
 # code's goal check and its position differ slightly); every file agrees with its finish count
 GOAL_TOLERANCE_M = 0.01
-# (table, method): (mean final pose [m], mean goal time [s] or None, success rate), as printed
-THESIS_ROWS = {
-    ("4.3", "PPO"): (2.85, None, 0.00),
-    ("4.3", "PPO+CPG"): (9.88, 11.92, 0.98),
-    ("4.3", "PPO+CPG+mod"): (8.54, 9.72, 0.78),
-    ("4.5", "PPO"): (2.02, None, 0.00),
-    ("4.5", "PPO+CPG"): (8.97, 28.17, 0.56),
-    ("4.5", "PPO+CPG+mod"): (9.07, 21.02, 0.74),
-    ("4.7", "PPO"): (0.22, None, 0.00),
-    ("4.7", "PPO+CPG"): (8.84, 23.76, 0.72),
-    ("4.7", "PPO+CPG+mod"): (9.58, 22.18, 0.86),
-}
 
 
 def finish_file(last_pos: Path) -> Path:
@@ -71,14 +61,20 @@ def summarize(last_pos: np.ndarray, finish_steps: Optional[np.ndarray]) -> dict[
 
 def matching_row(summary: dict[str, object]) -> str:
     """The thesis table row this evaluation reproduces, or ''."""
-    for (table, method), (pose, goal_time, success) in THESIS_ROWS.items():
-        same_time = (goal_time is None and summary["mean_goal_time_s"] is None) or (
-            goal_time is not None and summary["mean_goal_time_s"] is not None
-            and abs(summary["mean_goal_time_s"] - goal_time) < 0.006
-        )
-        if abs(summary["mean_final_x_m"] - pose) < 0.006 and abs(summary["success_rate"] - success) < 1e-9 and same_time:
-            return f"Table {table} {method}"
+    for spec in RL_TABLES:
+        for method, (pose, goal_time, success) in spec.thesis.items():
+            if _reproduces(summary, pose, goal_time, success):
+                return f"Table {spec.number} {method_label(method)}"
     return ""
+
+
+def _reproduces(summary: dict[str, object], pose: float, goal_time: Optional[float], success: float) -> bool:
+    """Whether an evaluation's summary gives a thesis row's three numbers to the printed precision."""
+    same_time = (goal_time is None and summary["mean_goal_time_s"] is None) or (
+        goal_time is not None and summary["mean_goal_time_s"] is not None
+        and abs(summary["mean_goal_time_s"] - goal_time) < 0.006
+    )
+    return abs(summary["mean_final_x_m"] - pose) < 0.006 and abs(summary["success_rate"] - success) < 1e-9 and same_time
 
 
 def collect(code_dir: Path) -> pd.DataFrame:
