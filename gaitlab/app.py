@@ -60,7 +60,7 @@ def _mark_evaluated(root: Path) -> None:
 def _own_evaluation_differences(cfg: Config, root: Path) -> list[str]:
     """``eval.*`` keys (process count aside) where this command differs from the run's own
     evaluation settings in its config.yaml."""
-    from gaitlab.learn.evaluate import load_run_config
+    from gaitlab.learn.policy import load_run_config
 
     own, asked = dataclasses.asdict(load_run_config(root).eval), dataclasses.asdict(cfg.eval)
     return [f"eval.{key}={asked[key]!r} (the run's: {own[key]!r})"
@@ -174,7 +174,7 @@ def run_task(cfg: Config) -> Optional[float]:
 
         run_bench(cfg)
     elif cfg.task == "collect":  # vision (issue 4)
-        from gaitlab.vision.dataset import collect
+        from gaitlab.vision.collect import collect
 
         print(json.dumps(collect(cfg)))
     elif cfg.task == "probe":  # issue 11: does the latent carry the terrain?

@@ -17,7 +17,7 @@ from rich.console import Console
 from rich.table import Table
 
 from gaitlab.config import ENV_NAMES, METHOD_NAMES, Config, load_config
-from gaitlab.envs.locomotion import LocomotionEnv
+from gaitlab.envs.factory import latent_source, make_env
 from gaitlab.sim import terrain, world
 from gaitlab.sim.robot import STAND_POSE_RAD, Laikago
 
@@ -66,10 +66,8 @@ class _TimedPhysics:
 
 def env_rates(cfg: Config, steps: int, seed: int) -> dict[str, float]:
     """Env steps/s, physics share and reset cost for one env x method (random actions)."""
-    from gaitlab.vision.encoder import latent_source_for
-
-    latent = latent_source_for(cfg)
-    env = LocomotionEnv(cfg, latent_source=latent)
+    latent = latent_source(cfg)
+    env = make_env(cfg, latent_source=latent)
     rng = np.random.default_rng(seed)
     actions = rng.uniform(-1.0, 1.0, size=(steps, env.action_space.shape[0])).astype(np.float32)
     try:
@@ -93,7 +91,7 @@ def env_rates(cfg: Config, steps: int, seed: int) -> dict[str, float]:
             "reset_ms": 1000.0 * reset_seconds / max(resets, 1),
             "resets": float(resets),
         }
-        if latent is not None:  # vision (issue 4): camera + encoder cost per latent refresh
+        if latent is not None:  # vision: camera + encoder cost per latent refresh
             rates["render_ms"] = 1000.0 * latent.render_s / max(latent.calls, 1)
             rates["encode_ms"] = 1000.0 * latent.encode_s / max(latent.calls, 1)
         return rates

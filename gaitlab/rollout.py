@@ -13,6 +13,7 @@ import numpy as np
 
 from gaitlab import cpg
 from gaitlab.config import Config
+from gaitlab.envs.factory import make_env
 from gaitlab.envs.locomotion import LocomotionEnv
 
 
@@ -25,9 +26,7 @@ def run_rollout(cfg: Config) -> dict[str, Any]:
     """Run one episode open loop; returns a summary (final pose, fell, duration, return)."""
     if cfg.rollout.time_limit_s is not None:
         cfg = dataclasses.replace(cfg, env=dataclasses.replace(cfg.env, time_limit_s=cfg.rollout.time_limit_s))
-    from gaitlab.vision.encoder import latent_source_for  # torch only when needed
-
-    env = LocomotionEnv(cfg, latent_source=latent_source_for(cfg))
+    env = make_env(cfg)
     try:
         params = cpg.as_param_array(cfg.cpg.rollout_params)
         _, info = env.reset(seed=cfg.seed, options={"cpg_params": params})

@@ -15,14 +15,9 @@ from gaitlab.config import load_config
 
 def make(env_name: str, method: str = "cpg", overrides: Sequence[str] = (), **kwargs: Any):
     """A :class:`LocomotionEnv` from ``conf/`` with ``env=env_name method=method`` and overrides."""
-    from gaitlab.envs.locomotion import LocomotionEnv
+    from gaitlab.envs.factory import make_env  # the simulator loads only when an env is made
 
-    cfg = load_config([f"env={env_name}", f"method={method}", *overrides])
-    if "latent_source" not in kwargs:  # vision (issue 4): the frozen VAE encoder when env.vision
-        from gaitlab.vision.encoder import latent_source_for
-
-        kwargs["latent_source"] = latent_source_for(cfg)
-    return LocomotionEnv(cfg, **kwargs)
+    return make_env(load_config([f"env={env_name}", f"method={method}", *overrides]), **kwargs)
 
 
 ENV_IDS = {"plain": "gaitlab/Plain-v0", "slope": "gaitlab/Slope-v0"}

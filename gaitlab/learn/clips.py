@@ -29,10 +29,11 @@ from stable_baselines3.common.vec_env import VecNormalize
 from tensorboard.compat.proto.summary_pb2 import Summary
 
 from gaitlab.config import Config, VideoConfig
-from gaitlab.envs.locomotion import LocomotionEnv
+from gaitlab.envs.factory import make_env
 from gaitlab.learn.algorithms import Model
-from gaitlab.learn.evaluate import action_fn, evaluation_env
-from gaitlab.video import write_rollout
+from gaitlab.learn.evaluate import evaluation_env
+from gaitlab.learn.policy import action_fn
+from gaitlab.learn.render import write_rollout
 
 CLIP_TAG = "rollout/clip"
 
@@ -58,11 +59,10 @@ def clip_camera(cfg: Config) -> VideoConfig:
 
 def write_clip(cfg: Config, model: Model, normalizer: VecNormalize, path: Path, steps: int) -> int:
     """Render the current policy's deterministic clip to the GIF ``path``; returns its frame count."""
-    from gaitlab.learn.train import latent_source_for
 
     env_cfg = dataclasses.replace(evaluation_env(cfg), eval_time_limit_s=cfg.train.video_seconds)
     clip_cfg = dataclasses.replace(cfg, env=env_cfg)
-    env = LocomotionEnv(clip_cfg, latent_source=latent_source_for(clip_cfg), evaluation=True, render_robot=True)
+    env = make_env(clip_cfg, evaluation=True, render_robot=True)
     title = f"step {steps:,} | {cfg.env.name}-{cfg.method.name} seed={cfg.seed} | deterministic"
     try:
         frames, _ = write_rollout(path, env, action_fn(model, "deterministic"), normalizer, cfg.eval.seed_base,

@@ -13,9 +13,8 @@ import logging
 import shutil
 import time
 from pathlib import Path
-from typing import Callable, Optional
+from typing import Optional
 
-import gymnasium as gym
 import torch
 from omegaconf import OmegaConf
 from stable_baselines3.common.logger import Logger, TensorBoardOutputFormat
@@ -25,7 +24,7 @@ from stable_baselines3.common.utils import set_random_seed
 from stable_baselines3.common.vec_env import VecEnv, VecMonitor, VecNormalize
 
 from gaitlab.config import EVAL_POLICIES, EXECUTION_ONLY_KEYS, Config, ConfigError, to_yaml
-from gaitlab.envs.locomotion import LocomotionEnv
+from gaitlab.envs.factory import env_factory
 from gaitlab.learn.algorithms import Model, algorithm_class, build_model, discount
 from gaitlab.learn.callbacks import (
     AppendingCSVWriter, BestModel, EpisodeLog, ProgressLog, RolloutCheckpoint, StopOnSignal, UpdateThreads,
@@ -49,24 +48,6 @@ RUN_FILES = ("config.yaml", "meta.json", "train", "tb", "checkpoints", "model.zi
 INFO_KEYWORDS = ("x_m", "reached_goal", "fell")
 # Scalars the training loop reads from step infos; the arrays stay in the worker processes.
 TRAINING_INFO_KEYS = (*INFO_KEYWORDS, "t_s", "y_m", "terrain", "sim_error", "episode_reward_terms")
-
-
-def latent_source_for(cfg: Config):
-    """The env's latent source: the frozen VAE encoder when ``env.vision`` is on."""
-    if not cfg.env.vision:
-        return None
-    from gaitlab.vision.encoder import latent_source_for as vision_latent_source
-
-    return vision_latent_source(cfg)
-
-
-def env_factory(cfg: Config, evaluation: bool = False) -> Callable[[], gym.Env]:
-    """A picklable zero-argument constructor of one environment (for worker processes)."""
-
-    def make() -> gym.Env:
-        return LocomotionEnv(cfg, latent_source=latent_source_for(cfg), evaluation=evaluation)
-
-    return make
 
 
 def total_timesteps(cfg: Config) -> int:

@@ -1,4 +1,5 @@
-"""VAE images: automated collection along seeded slope paths (``task=collect``) and loading.
+"""VAE images: the dataset format (poses, index, recorded setup) and loading; ``task=collect``
+is :mod:`gaitlab.vision.collect`.
 
 The thesis (§3.3.2) moved a camera by hand in a GUI over a freshly generated slope path. We
 sample the poses instead (DESIGN §4.12), reproducibly from ``seed``: every
@@ -26,7 +27,6 @@ import csv
 import dataclasses
 import json
 import math
-import time
 from pathlib import Path
 from typing import Any, Sequence
 
@@ -34,7 +34,7 @@ import numpy as np
 from PIL import Image
 
 from gaitlab.config import CONF_DIR, Config, ConfigError
-from gaitlab.sim import camera, terrain, world
+from gaitlab.sim import camera, terrain
 
 INDEX_NAME = "index.csv"
 CAMERA_NAME = "camera.json"
@@ -187,72 +187,3 @@ def recorded_setup(data_dir: str | Path) -> dict[str, Any]:
     scene = json.loads(scene_json.read_text()) if scene_json.is_file() else {}
     return {"camera": json.loads(camera_json.read_text()) if camera_json.is_file() else None,
             "coloring": str(scene.get("coloring", LEGACY_COLORING))}
-
-
-def _prepare_out_dir(out: Path, overwrite: bool) -> None:
-    if (out / INDEX_NAME).exists() and not overwrite:
-        raise ConfigError(
-            f"collect.out_dir: {out} already holds a dataset ({INDEX_NAME}); "
-            "pass overwrite=true to replace it or choose another collect.out_dir"
-        )
-    out.mkdir(parents=True, exist_ok=True)
-    for old in out.glob("*.png"):
-        old.unlink()
-
-
-def collect(cfg: Config) -> dict[str, object]:
-    """``task=collect``: render ``collect.images`` frames and write PNGs + index; returns a summary."""
-    if cfg.collect.mode == "gui":
-        from gaitlab.vision.manual import run_gui
-
-        return run_gui(cfg)
-    if cfg.env.name != "slope":
-        raise ConfigError("env.name: task=collect images the slope path; add env=slope")
-    from tqdm import tqdm
-
-    ccfg, cam = cfg.collect, cfg.env.camera
-    out = resolve(ccfg.out_dir)
-    _prepare_out_dir(out, cfg.overwrite)
-    client = world.connect(cfg.sim)
-    rows: list[dict[str, object]] = []
-    render_s = 0.0
-    start = time.perf_counter()
-    try:
-        bodies: list[int] = []
-        segments: tuple[terrain.Segment, ...] = ()
-        rng = np.random.default_rng(0)
-        path = -1
-        for i in tqdm(range(ccfg.images), desc="collect", unit="img", disable=not ccfg.progress_bar):
-            if i % ccfg.images_per_path == 0:
-                path += 1
-                path_seed = path_seed_for(cfg.seed, path)
-                rng = np.random.default_rng(path_seed)
-                terrain.remove_bodies(client, bodies)
-                segments = terrain.slope_path(rng, cfg.env.terrain)
-                bodies = terrain.build_slope(client, segments, cfg.env.terrain)
-            pose = sample_base_pose(rng, segments, ccfg)
-            eye = camera.mount_pose(pose.position_m, pose.rpy_rad, cam)
-            t0 = time.perf_counter()
-            image = camera.render(client, eye, cam)
-            render_s += time.perf_counter() - t0
-            name = f"{i:05d}.png"
-            save_png(image, out / name)
-            rows.append(index_row(name, cfg.seed, path, path_seed, pose, eye, segments, ccfg.lookahead_m))
-    finally:
-        world.disconnect(client)
-    total_s = time.perf_counter() - start
-    with (out / INDEX_NAME).open("w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=INDEX_COLUMNS)
-        writer.writeheader()
-        writer.writerows(rows)
-    write_recorded_setup(out, cfg)
-    kinds = [str(r["kind_ahead"]) for r in rows]
-    return {
-        "out_dir": str(out),
-        "images": len(rows),
-        "paths": path + 1,
-        "kind_ahead_ramp_fraction": round(kinds.count(terrain.RAMP) / max(len(kinds), 1), 3),
-        "images_per_s": round(len(rows) / total_s, 1),
-        "render_ms_per_image": round(1000.0 * render_s / max(len(rows), 1), 2),
-        "seconds": round(total_s, 2),
-    }

@@ -35,7 +35,6 @@ from gaitlab.vision import dataset
 from gaitlab.vision.vae import Encoder, encoder_from_checkpoint, load_checkpoint
 
 if TYPE_CHECKING:
-    from gaitlab.envs.locomotion import LatentSource
     from gaitlab.sim.robot import RobotState
 
 REBUILD_HINT = (
@@ -141,7 +140,7 @@ class VisionLatent:
         return latent
 
 
-def latent_source_for(cfg: Config) -> "LatentSource | None":
+def latent_source_for(cfg: Config) -> Optional[VisionLatent]:
     """The env's latent source for ``cfg``: ``None`` without vision, else a frozen-encoder source."""
     if not cfg.env.vision:
         return None

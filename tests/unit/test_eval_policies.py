@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 from gaitlab.config import load_config
-from gaitlab.learn.evaluate import evaluation_policies, expected_clipped
+from gaitlab.learn.evaluate import evaluation_policies
+from gaitlab.learn.policy import expected_clipped
 
 
 def test_expected_clipped_action_matches_monte_carlo():
@@ -95,7 +96,7 @@ def test_reset_only_latent_is_the_first_images_for_the_whole_trial():
 
 
 def test_mean_latent_zeroes_only_the_normalised_latent_and_leaves_the_caller_s_array_alone():
-    from gaitlab.learn.evaluate import WithoutLatent
+    from gaitlab.learn.policy import WithoutLatent
 
     seen = []
     blind = WithoutLatent(lambda obs: seen.append(obs) or obs[:2], latent_dim=3)
@@ -135,7 +136,7 @@ def _sac(env, **kwargs):
 def test_gsde_noise_is_redrawn_at_trainings_rollout_period():
     from stable_baselines3 import PPO, TD3
 
-    from gaitlab.learn.evaluate import GsdeSampledPolicy, WithoutLatent, action_fn, gsde_resample_steps, start_trial
+    from gaitlab.learn.policy import GsdeSampledPolicy, WithoutLatent, action_fn, gsde_resample_steps, start_trial
 
     sac = _sac("Pendulum-v1", train_freq=8)
     assert gsde_resample_steps(sac) == 8  # one draw per collect_rollouts call of train_freq steps
@@ -167,7 +168,8 @@ def test_stochastic_sac_trials_differ_by_seed_and_repeat_with_it():
     # direct control on plain resets the same way for every seed, so before the redraw all 50
     # stochastic trials of a SAC run were one trial (multirun/offpolicy/plain-direct-sac/seed=0)
     from gaitlab.envs.locomotion import LocomotionEnv
-    from gaitlab.learn.evaluate import action_fn, run_trial
+    from gaitlab.learn.evaluate import run_trial
+    from gaitlab.learn.policy import action_fn
 
     env = LocomotionEnv(load_config(["method=direct", "env.eval_time_limit_s=0.2"]), evaluation=True)
     try:
@@ -185,7 +187,7 @@ def test_stochastic_sac_trials_differ_by_seed_and_repeat_with_it():
 @pytest.mark.parametrize("mapping", ["code", "centred"])
 def test_zero_residuals_keep_the_cpg_part_of_the_action_and_command_no_residual(mapping):
     from gaitlab.envs.actions import make_action_model
-    from gaitlab.learn.evaluate import WithoutResiduals
+    from gaitlab.learn.policy import WithoutResiduals
 
     cfg = load_config(["method=cpg_mod", f"method.residual_mapping={mapping}", "eval.residuals=zero"])
     actions = make_action_model(cfg.method, cfg.cpg, 0.002)
@@ -225,7 +227,8 @@ def test_a_checkpoint_policy_loads_with_its_own_or_the_runs_final_statistics(tmp
     from stable_baselines3 import PPO
 
     from gaitlab.config import ConfigError
-    from gaitlab.learn.evaluate import load_policy, model_timesteps, resolve_model_choice
+    from gaitlab.learn.evaluate import model_timesteps
+    from gaitlab.learn.policy import load_policy, resolve_model_choice
     from gaitlab.runs import RunPaths, checkpoint_steps
 
     (tmp_path / "config.yaml").write_text("seed: 0\n")

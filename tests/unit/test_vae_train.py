@@ -10,6 +10,7 @@ import torch
 
 from gaitlab.config import ConfigError, load_config
 from gaitlab.vision import dataset, train
+from gaitlab.vision.collect import collect
 from gaitlab.vision.vae import load_checkpoint
 
 torch.set_num_threads(1)
@@ -20,7 +21,7 @@ def tiny_dataset(tmp_path_factory):
     out = tmp_path_factory.mktemp("images")
     cfg = load_config(["env=slope", "collect.images=12", "collect.images_per_path=4",
                        "collect.progress_bar=false", f"collect.out_dir={out}"])
-    dataset.collect(cfg)
+    collect(cfg)
     return out
 
 

@@ -5,7 +5,7 @@ import pytest
 from stable_baselines3.common.vec_env import DummyVecEnv
 
 from gaitlab.config import load_config
-from gaitlab.learn.train import env_factory
+from gaitlab.envs.factory import env_factory
 from gaitlab.learn.vec_env import WorkerPoolVecEnv, make_vec_env
 
 

@@ -8,6 +8,7 @@ import pytest
 
 from gaitlab.config import CONF_DIR, ConfigError, load_config
 from gaitlab.vision import dataset
+from gaitlab.vision.collect import collect
 
 
 def _collect(out_dir, *overrides):
@@ -15,7 +16,7 @@ def _collect(out_dir, *overrides):
         ["env=slope", "task=collect", "collect.images=6", "collect.images_per_path=3",
          "collect.progress_bar=false", f"collect.out_dir={out_dir}", *overrides]
     )
-    return dataset.collect(cfg)
+    return collect(cfg)
 
 
 def test_collects_pngs_and_an_index_with_pose_seed_and_terrain_ahead(tmp_path):
@@ -64,7 +65,7 @@ def test_collect_refuses_to_overwrite_a_dataset_without_overwrite(tmp_path):
 def test_collect_needs_the_slope_env(tmp_path):
     cfg = load_config(["task=collect", f"collect.out_dir={tmp_path}"])
     with pytest.raises(ConfigError, match="env=slope"):
-        dataset.collect(cfg)
+        collect(cfg)
 
 
 def test_model_input_is_rgb_channels_first_scaled_to_the_output_range():
