@@ -15,9 +15,11 @@ from typing import Any, Optional, Sequence
 
 from scipy import stats
 
-from analysis import collect
 from analysis.collect import Run
+from analysis.grouping import comparable_config, format_value, is_ablation
 from analysis.labels import method_label, method_rank
+from analysis.summary_stats import bootstrap_ci, finite_mean, wilson_ci
+from analysis.training_logs import first_reward_crossing
 from gaitlab import runs
 
 REFERENCE_VARIANT = "default"
@@ -46,7 +48,7 @@ class AblationGroup:
 def ablation_groups(loaded: Sequence[Run]) -> dict[str, list[AblationGroup]]:
     """Ablation runs grouped per experiment, then by (variant, method, policy, model, budget)."""
     buckets: dict[tuple[str, str, str, str, str, Any], dict[int, Run]] = {}
-    ablations = [run for run in loaded if run.task == "train" and collect.is_ablation(run)]
+    ablations = [run for run in loaded if run.task == "train" and is_ablation(run)]
     # a seed found twice (a copy not yet extended) keeps the run under the sweep's own directory
     ablations.sort(key=lambda run: (not run.name.startswith(f"{run.get('experiment_name')}/"), run.name))
     warned: set = set()
@@ -77,7 +79,7 @@ def budget_order(budget: Any) -> float:
 
 def training_config(run: Run) -> dict[str, Any]:
     """The keys that shape training (evaluation and bookkeeping left out)."""
-    return collect.comparable_config(run, ("eval",))
+    return comparable_config(run, ("eval",))
 
 
 def differing_keys(group: AblationGroup, reference: Optional[AblationGroup]) -> str:
@@ -86,7 +88,7 @@ def differing_keys(group: AblationGroup, reference: Optional[AblationGroup]) -> 
         return ""
     mine, theirs = training_config(group.runs[0]), training_config(reference.runs[0])
     keys = sorted(k for k in set(mine) | set(theirs) if mine.get(k) != theirs.get(k))
-    return ", ".join(f"{k}={collect._format_value(mine.get(k))}" for k in keys)
+    return ", ".join(f"{k}={format_value(mine.get(k))}" for k in keys)
 
 
 def _progress_numbers(run: Run) -> tuple[float, float, float]:
@@ -122,7 +124,7 @@ def seeds_rank_p(values: Sequence[float], reference_values: Sequence[float]) -> 
 
 def _crossings(group: AblationGroup, reward_threshold: float) -> list[Optional[int]]:
     """Per seed, the first timestep whose ep_rew_mean reaches the threshold (None: never)."""
-    return [collect.first_reward_crossing(run, reward_threshold) for run in group.runs]
+    return [first_reward_crossing(run, reward_threshold) for run in group.runs]
 
 
 def ablation_row(group: AblationGroup, reference: Optional[AblationGroup], reward_threshold: float) -> dict[str, Any]:
@@ -133,8 +135,8 @@ def ablation_row(group: AblationGroup, reference: Optional[AblationGroup], rewar
     drift = [float(t["final_y_m"].abs().mean()) for t in trials]
     successes = sum(int(t["reached_goal"].astype(bool).sum()) for t in trials)
     n_trials = sum(len(t) for t in trials)
-    s_low, s_high = collect.wilson_ci(successes, n_trials)
-    x_low, x_high = collect.bootstrap_ci(final_x)
+    s_low, s_high = wilson_ci(successes, n_trials)
+    x_low, x_high = bootstrap_ci(final_x)
     crossings = _crossings(group, reward_threshold)
     steps = sorted({run.timesteps for run in group.runs if run.timesteps is not None})
     reached = sum(c is not None for c in crossings)
@@ -148,15 +150,15 @@ def ablation_row(group: AblationGroup, reference: Optional[AblationGroup], rewar
         "differs_in": differing_keys(group, reference), "has_reference": reference is not None,
         "seeds": ", ".join(str(run.seed) for run in group.runs), "n_seeds": len(group.runs),
         "timesteps": ";".join(str(s) for s in steps),
-        "final_ep_rew_mean": collect.finite_mean(final_r), "best_ep_rew_mean": collect.finite_mean(best_r),
-        "final_ep_len_mean": collect.finite_mean(final_len),
+        "final_ep_rew_mean": finite_mean(final_r), "best_ep_rew_mean": finite_mean(best_r),
+        "final_ep_len_mean": finite_mean(final_len),
         "reward_threshold": reward_threshold,
         "reward_seeds_reached": reached,
         "reward_seeds_fisher_p_vs_default": fisher_p,
-        "reward_timesteps": collect.finite_mean([float(c) for c in crossings if c is not None]),
+        "reward_timesteps": finite_mean([float(c) for c in crossings if c is not None]),
         "reward_per_seed": ";".join("never" if c is None else str(c) for c in crossings),
-        "mean_final_x_m": collect.finite_mean(final_x), "mean_final_x_m_ci_low": x_low, "mean_final_x_m_ci_high": x_high,
-        "mean_abs_final_y_m": collect.finite_mean(drift),
+        "mean_final_x_m": finite_mean(final_x), "mean_final_x_m_ci_low": x_low, "mean_final_x_m_ci_high": x_high,
+        "mean_abs_final_y_m": finite_mean(drift),
         "successes": successes, "trials": n_trials,
         "success_rate": successes / n_trials if n_trials else math.nan,
         "success_rate_ci_low": s_low, "success_rate_ci_high": s_high,

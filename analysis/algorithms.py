@@ -12,11 +12,13 @@ from __future__ import annotations
 import math
 from typing import Any, Optional, Sequence
 
-from analysis import collect
-from analysis.collect import Group, Run
+from analysis.collect import Run
+from analysis.grouping import Group
 from analysis.labels import algo_label
 from analysis.thesis import TABLES
 from analysis.formatting import fmt, fmt_ci, fmt_int, fmt_success, markdown_table
+from analysis.summary_stats import finite_mean
+from analysis.training_logs import first_reward_crossing, first_success_episode, wall_clock_at
 
 # fields of make_tables.rl_row carried over unchanged
 EVALUATION_FIELDS = (
@@ -46,8 +48,8 @@ def steps_per_second(run: Run) -> Optional[float]:
 
 def first_success(run: Run, threshold: float, window: int) -> tuple[Optional[int], Optional[float]]:
     """(timesteps, wall-clock seconds) at the first training success (see
-    :func:`collect.first_success_episode`), or (None, None) when training never got there."""
-    episode = collect.first_success_episode(run, threshold, window)
+    :func:`training_logs.first_success_episode`), or (None, None) when training never got there."""
+    episode = first_success_episode(run, threshold, window)
     if episode is None:
         return None, None
     return int(episode["timesteps"]), float(episode["t"])
@@ -55,12 +57,12 @@ def first_success(run: Run, threshold: float, window: int) -> tuple[Optional[int
 
 def first_reward(run: Run, threshold: float) -> tuple[Optional[int], Optional[float]]:
     """(timesteps, wall-clock seconds) at which ``rollout/ep_rew_mean`` first reaches ``threshold``
-    (:func:`collect.first_reward_crossing`; the clock of the first training episode ending there),
+    (:func:`training_logs.first_reward_crossing`; the clock of the first training episode ending there),
     or (None, None) when training never got there."""
-    steps = collect.first_reward_crossing(run, threshold)
+    steps = first_reward_crossing(run, threshold)
     if steps is None:
         return None, None
-    return steps, collect.wall_clock_at(run, steps)
+    return steps, wall_clock_at(run, steps)
 
 
 def _crossing_fields(name: str, crossings: Sequence[tuple[Optional[int], Optional[float]]]) -> dict[str, Any]:
@@ -68,8 +70,8 @@ def _crossing_fields(name: str, crossings: Sequence[tuple[Optional[int], Optiona
     reached = [(steps, seconds) for steps, seconds in crossings if steps is not None]
     return {
         f"{name}_seeds_reached": len(reached),
-        f"{name}_timesteps": collect.finite_mean([float(steps) for steps, _ in reached]),
-        f"{name}_wall_clock_s": collect.finite_mean([seconds for _, seconds in reached if seconds is not None]),
+        f"{name}_timesteps": finite_mean([float(steps) for steps, _ in reached]),
+        f"{name}_wall_clock_s": finite_mean([seconds for _, seconds in reached if seconds is not None]),
         f"{name}_per_seed": ";".join("never" if steps is None else str(steps) for steps, _ in crossings),
     }
 
@@ -84,16 +86,16 @@ def algorithm_row(group: Group, evaluation: dict[str, Any], reward: float, thres
         "env": spec.env,
         "config": group.tag or group.split,
         **{key: evaluation[key] for key in EVALUATION_FIELDS},
-        "train_timesteps": collect.finite_mean([float(run.timesteps) for run in group.runs
+        "train_timesteps": finite_mean([float(run.timesteps) for run in group.runs
                                                 if run.timesteps is not None]),
-        "train_seconds": collect.finite_mean([float(run.meta["train_seconds"]) for run in group.runs
+        "train_seconds": finite_mean([float(run.meta["train_seconds"]) for run in group.runs
                                               if run.meta.get("train_seconds")]),
         "reward_threshold": reward,
         **_crossing_fields("reward", [first_reward(run, reward) for run in group.runs]),
         "success_threshold": threshold,
         "success_window": window,
         **_crossing_fields("success", [first_success(run, threshold, window) for run in group.runs]),
-        "steps_per_s": collect.finite_mean(speeds),
+        "steps_per_s": finite_mean(speeds),
         "seeds_with_speed": len(speeds),
         "runs": evaluation["runs"],
         "commits": evaluation["commits"],

@@ -30,7 +30,8 @@ from typing import Any, Optional, Sequence
 import numpy as np
 import pandas as pd
 
-from analysis.collect import Group, Run
+from analysis.collect import Run
+from analysis.grouping import Group
 from analysis.formatting import markdown_table, provenance, seeds_text
 from gaitlab import runs
 

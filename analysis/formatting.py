@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from typing import Any, Optional, Sequence
 
-from analysis.collect import Group
+from analysis.grouping import Group
 
 
 def fmt(value: Optional[float], digits: int = 2) -> str:

@@ -20,7 +20,8 @@ from typing import Any, Callable, Optional, Sequence
 import numpy as np
 import pandas as pd
 
-from analysis.collect import Group, Run
+from analysis.collect import Run
+from analysis.grouping import Group
 from analysis.formatting import fmt, markdown_table
 from analysis.labels import method_label, uses_cpg
 from gaitlab import cpg

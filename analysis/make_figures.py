@@ -31,11 +31,14 @@ from matplotlib.ticker import EngFormatter, MaxNLocator  # noqa: E402
 if __package__ in (None, ""):  # run as a script: make `analysis` importable
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from analysis import ablation, collect, slope_screen, vision  # noqa: E402
-from analysis.collect import Group, Run  # noqa: E402
+from analysis import ablation, slope_screen, vision  # noqa: E402
+from analysis.collect import DEFAULT_OUT, DEFAULT_ROOTS, Run, load_runs  # noqa: E402
+from analysis.grouping import Group, group_runs  # noqa: E402
 from analysis.formatting import fmt_p, seeds_text  # noqa: E402
 from analysis.labels import method_colour, method_label  # noqa: E402
 from analysis.thesis import TABLES, VAE_COMMAND  # noqa: E402
+from analysis.training_logs import reward_curves_over_seeds  # noqa: E402
+from analysis.vae_runs import vae_losses  # noqa: E402
 from gaitlab import cpg  # noqa: E402  (pure numpy, no simulator: allowed in analysis/, DESIGN §1)
 from gaitlab import runs  # noqa: E402
 from gaitlab.methods import METHOD_NAMES  # noqa: E402
@@ -91,7 +94,7 @@ def best_vae_run(groups: Sequence[Group], need_png: bool = False) -> tuple[Run, 
         for run in group.runs:
             if need_png and not (run.root / "reconstructions.png").exists():
                 continue
-            loss = float(collect.vae_losses(run)["val_loss_thesis_def"].min())
+            loss = float(vae_losses(run)["val_loss_thesis_def"].min())
             if best is None or loss < best[1]:
                 best = (run, loss)
     if best is None:
@@ -126,7 +129,7 @@ def fig_3_3(groups: Sequence[Group], path: Path) -> Path:
 def fig_3_4(groups: Sequence[Group], path: Path) -> Path:
     """Figure 3.4: training and validation loss per epoch of the best VAE run (full range, zoom)."""
     run, _ = best_vae_run(groups)
-    losses = collect.vae_losses(run)
+    losses = vae_losses(run)
     best = losses.loc[losses["val_loss_per_image"].idxmin()]
     values = pd.concat([losses["train_loss_per_image"], losses["val_loss_per_image"]]).to_numpy(dtype=float)
     finite = values[np.isfinite(values)]
@@ -241,7 +244,7 @@ def reward_curves(groups: Sequence[Group], table: str, figure: str, path: Path) 
     fig, ax = plt.subplots(figsize=(9.5, 4.8))
     plotted = 0
     for index, group in enumerate(groups):
-        curves = collect.reward_curves_over_seeds(group.runs)
+        curves = reward_curves_over_seeds(group.runs)
         if curves is None:
             continue
         grid, stacked = curves
@@ -448,7 +451,7 @@ def algorithm_curves(groups: Sequence[Group], path: Path) -> Path:
         for algo in sorted(by_algo, key=lambda a: list(ALGO_COLORS).index(a) if a in ALGO_COLORS else 99):
             group = _own_group(table, by_algo[algo])
             color = ALGO_COLORS.get(algo, "tab:gray")
-            curves = collect.reward_curves_over_seeds(group.runs)
+            curves = reward_curves_over_seeds(group.runs)
             if curves is not None:
                 grid, stacked = curves
                 steps_ax.plot(grid, stacked.mean(axis=0), color=color, lw=1.8,
@@ -657,7 +660,7 @@ def ablation_curves(loaded: Sequence[Run], path: Path) -> Path:
         env = envs[experiment]
         budgets = {v: sorted({g.budget for g in panel if g.variant == v}, key=ablation.budget_order) for v in variants}
         for group in panel:
-            curves = collect.reward_curves_over_seeds(group.runs)
+            curves = reward_curves_over_seeds(group.runs)
             if curves is None:
                 continue
             grid, stacked = curves
@@ -701,8 +704,8 @@ def ablation_curves(loaded: Sequence[Run], path: Path) -> Path:
 
 def make_figures(roots: Sequence[Path], out: Path, only: Optional[Sequence[str]] = None) -> dict[str, Optional[Path]]:
     """Draw the selected figures; returns name -> PNG path (None when skipped for lack of data)."""
-    loaded = collect.load_runs(roots)
-    data = Data(*([g for table in collect.group_runs(loaded, training_only=t).values() for g in table]
+    loaded = load_runs(roots)
+    data = Data(*([g for table in group_runs(loaded, training_only=t).values() for g in table]
                   for t in (False, True)), loaded=loaded)
     made: dict[str, Optional[Path]] = {}
     for name in only or FIGURES:
@@ -721,9 +724,9 @@ def make_figures(roots: Sequence[Path], out: Path, only: Optional[Sequence[str]]
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """CLI entry; returns the exit code (0 even when figures are skipped for lack of runs)."""
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("roots", nargs="*", type=Path, default=list(collect.DEFAULT_ROOTS),
+    parser.add_argument("roots", nargs="*", type=Path, default=list(DEFAULT_ROOTS),
                         help="directories searched for finished runs (default: the repository's multirun/)")
-    parser.add_argument("--out", type=Path, default=collect.DEFAULT_OUT, help="output directory (analysis/out)")
+    parser.add_argument("--out", type=Path, default=DEFAULT_OUT, help="output directory (analysis/out)")
     parser.add_argument("--only", nargs="+", metavar="FIG", help=f"figures to draw, of: {' '.join(FIGURES)}")
     args = parser.parse_args(argv)
     only = [name for item in (args.only or []) for name in item.split(",") if name]

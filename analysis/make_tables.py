@@ -7,7 +7,7 @@ tables (ablations, robustness, algorithm comparison, falls by terrain) from runs
 
 Markdown goes to stdout and ``<out>/<table>.md``; the numbers to ``<out>/<table>.csv``. Only
 runs with ``done`` are read. Each row pools the seeds of one method whose configs agree on
-everything but the seed (and bookkeeping keys, see ``collect.IGNORED_KEYS``); runs that
+everything but the seed (and bookkeeping keys, see ``grouping.IGNORED_KEYS``); runs that
 disagree become separate rows labelled by the differing keys. Runs of several learning
 algorithms (``algo.name``) become rows of their own ("SAC+CPG+mod"), and the tables gain an
 Algorithm column (markdown and csv) only when they hold more than one. Statistics:
@@ -50,11 +50,15 @@ import pandas as pd
 if __package__ in (None, ""):  # run as a script: make `analysis` importable
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from analysis import (ablation, algorithms, collect, falls, gaits, pairs, robustness, slope_screen,  # noqa: E402
+from analysis import (ablation, algorithms, falls, gaits, pairs, robustness, slope_screen,  # noqa: E402
                       terrain_gaits, training_episodes, vision)
-from analysis.collect import Group  # noqa: E402
+from analysis.collect import DEFAULT_OUT, DEFAULT_ROOTS, Run, load_runs  # noqa: E402
+from analysis.grouping import Group, group_runs  # noqa: E402
 from analysis.labels import algo_label  # noqa: E402
+from analysis.summary_stats import bootstrap_ci, finite_mean, median_cost_of_transport, wilson_ci  # noqa: E402
 from analysis.thesis import RL_TABLES, VAE_COMMAND, TableSpec, reference_numbers, thesis_rows_3_2  # noqa: E402
+from analysis.training_logs import first_reward_crossing, first_success_episode  # noqa: E402
+from analysis.vae_runs import vae_losses, vae_probe  # noqa: E402
 from analysis.formatting import (  # noqa: E402
     fmt, fmt_ci, fmt_int, fmt_range, fmt_success, markdown_table, provenance, seeds_text, several_algorithms,
     without_single_algorithm,
@@ -121,10 +125,10 @@ def rl_row(group: Group, spec: TableSpec) -> dict[str, Any]:
         successes += int(reached.sum())
         trials += int(len(table))
     n = len(group.runs)
-    x_low, x_high = collect.bootstrap_ci(final_x)
+    x_low, x_high = bootstrap_ci(final_x)
     goal_seeds = [g for g in goal_time if math.isfinite(g)]
-    g_low, g_high = collect.bootstrap_ci(goal_seeds)
-    s_low, s_high = collect.wilson_ci(successes, trials)
+    g_low, g_high = bootstrap_ci(goal_seeds)
+    s_low, s_high = wilson_ci(successes, trials)
     thesis = spec.thesis.get(group.key, (math.nan, None, math.nan))
     return {
         "table": spec.key,
@@ -138,13 +142,13 @@ def rl_row(group: Group, spec: TableSpec) -> dict[str, Any]:
         "n_seeds": n,
         "trials": trials,
         **timestep_span(group),
-        "mean_final_x_m": collect.finite_mean(final_x),
+        "mean_final_x_m": finite_mean(final_x),
         "mean_final_x_m_ci_low": x_low,
         "mean_final_x_m_ci_high": x_high,
         "thesis_mean_final_x_m": thesis[0],
-        "mean_abs_final_y_m": collect.finite_mean(drift),
-        "median_cost_of_transport": collect.median_cost_of_transport(tables),
-        "mean_goal_time_s": collect.finite_mean(goal_seeds),
+        "mean_abs_final_y_m": finite_mean(drift),
+        "median_cost_of_transport": median_cost_of_transport(tables),
+        "mean_goal_time_s": finite_mean(goal_seeds),
         "mean_goal_time_s_ci_low": g_low,
         "mean_goal_time_s_ci_high": g_high,
         "seeds_with_success": len(goal_seeds),
@@ -200,7 +204,7 @@ def vae_row(group: Group) -> dict[str, Any]:
     """Lowest validation loss over epochs per seed (thesis definition and Eq 3.1 per image)."""
     lowest, per_image, best_epochs, epochs = [], [], [], []
     for run in group.runs:
-        losses = collect.vae_losses(run)
+        losses = vae_losses(run)
         lowest.append(float(losses["val_loss_thesis_def"].min()))
         best = losses.loc[losses["val_loss_per_image"].idxmin()]
         per_image.append(float(best["val_loss_per_image"]))
@@ -208,10 +212,10 @@ def vae_row(group: Group) -> dict[str, Any]:
         epochs.append(int(losses["epoch"].max()))
     first = group.runs[0]
     rows = thesis_rows_3_2(first)
-    probes = [probe for probe in map(collect.vae_probe, group.runs) if probe]
+    probes = [probe for probe in map(vae_probe, group.runs) if probe]
     ahead = [probe["labels"]["ramp_ahead"] for probe in probes]
-    low, high = collect.bootstrap_ci(lowest)
-    p_low, p_high = collect.bootstrap_ci(per_image)
+    low, high = bootstrap_ci(lowest)
+    p_low, p_high = bootstrap_ci(per_image)
     return {
         "table": "table_3_2",
         "row": group.key,
@@ -224,19 +228,19 @@ def vae_row(group: Group) -> dict[str, Any]:
         "seeds": seeds_text(group.seeds),
         "n_seeds": len(group.runs),
         "epochs": fmt_range(epochs),
-        "lowest_val_loss_thesis_def": collect.finite_mean(lowest),
+        "lowest_val_loss_thesis_def": finite_mean(lowest),
         "lowest_val_loss_thesis_def_ci_low": low,
         "lowest_val_loss_thesis_def_ci_high": high,
         "thesis_lowest_loss": ";".join(f"{reference_numbers().table_3_2[r - 1][4]:.2f}" for r in rows),
-        "val_loss_per_image": collect.finite_mean(per_image),
+        "val_loss_per_image": finite_mean(per_image),
         "val_loss_per_image_ci_low": p_low,
         "val_loss_per_image_ci_high": p_high,
         "best_epochs": ";".join(str(e) for e in best_epochs),
         "probe_seeds": len(probes),
         "probe_data_dirs": ";".join(sorted({Path(str(probe["data_dir"])).name for probe in probes})),
-        "probe_ramp_ahead_accuracy": collect.finite_mean([float(a["latent_accuracy"]) for a in ahead]),
-        "probe_ramp_ahead_majority": collect.finite_mean([float(a["majority_rate"]) for a in ahead]),
-        **{f"probe_{name}_r2": collect.finite_mean([float(p["pose"][name]["latent_r2"]) for p in probes if "pose" in p])
+        "probe_ramp_ahead_accuracy": finite_mean([float(a["latent_accuracy"]) for a in ahead]),
+        "probe_ramp_ahead_majority": finite_mean([float(a["majority_rate"]) for a in ahead]),
+        **{f"probe_{name}_r2": finite_mean([float(p["pose"][name]["latent_r2"]) for p in probes if "pose" in p])
            for name in POSE_PROBES},
         **provenance(group),
     }
@@ -302,9 +306,9 @@ def vae_markdown(rows: list[dict[str, Any]]) -> str:
 # Sample efficiency
 
 
-def first_success_crossing(run: collect.Run, threshold: float, window: int) -> Optional[int]:
+def first_success_crossing(run: Run, threshold: float, window: int) -> Optional[int]:
     """Timesteps of the first training episode where the rolling ``reached_goal`` rate >= threshold."""
-    episode = collect.first_success_episode(run, threshold, window)
+    episode = first_success_episode(run, threshold, window)
     return None if episode is None else int(episode["timesteps"])
 
 
@@ -317,19 +321,19 @@ def efficiency_row(group: Group, reward: float, success: float, window: int) -> 
         "reward_threshold": reward, "success_threshold": success, "success_window": window,
     }
     for name, crossings in (
-        ("reward", [collect.first_reward_crossing(run, reward) for run in group.runs]),
+        ("reward", [first_reward_crossing(run, reward) for run in group.runs]),
         ("success", [first_success_crossing(run, success, window) for run in group.runs]),
     ):
         steps = [float(c) for c in crossings if c is not None]
         hours = [c * run.sim_hours_per_timestep for c, run in zip(crossings, group.runs) if c is not None]
-        low, high = collect.bootstrap_ci(steps)
-        h_low, h_high = collect.bootstrap_ci(hours)
+        low, high = bootstrap_ci(steps)
+        h_low, h_high = bootstrap_ci(hours)
         row.update({
             f"{name}_seeds_reached": len(steps),
-            f"{name}_timesteps": collect.finite_mean(steps),
+            f"{name}_timesteps": finite_mean(steps),
             f"{name}_timesteps_ci_low": low,
             f"{name}_timesteps_ci_high": high,
-            f"{name}_sim_hours": collect.finite_mean(hours),
+            f"{name}_sim_hours": finite_mean(hours),
             f"{name}_sim_hours_ci_low": h_low,
             f"{name}_sim_hours_ci_high": h_high,
             f"{name}_per_seed": ";".join("never" if c is None else str(c) for c in crossings),
@@ -402,9 +406,9 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
                  fall_margin_m: float = falls.FALL_MARGIN_M,
                  episode_bucket: int = training_episodes.BUCKET_STEPS) -> str:
     """Compute every table from the runs under ``roots``, write them to ``out``; returns the markdown."""
-    loaded = collect.load_runs(roots)
-    grouped = collect.group_runs(loaded)
-    training = collect.group_runs(loaded, training_only=True)
+    loaded = load_runs(roots)
+    grouped = group_runs(loaded)
+    training = group_runs(loaded, training_only=True)
     sections = []
 
     vae_groups = grouped.get("table_3_2", [])
@@ -528,9 +532,9 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
 def parse_args(argv: Optional[Sequence[str]] = None) -> argparse.Namespace:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("roots", nargs="*", type=Path, default=list(collect.DEFAULT_ROOTS),
+    parser.add_argument("roots", nargs="*", type=Path, default=list(DEFAULT_ROOTS),
                         help="directories searched for finished runs (default: the repository's multirun/)")
-    parser.add_argument("--out", type=Path, default=collect.DEFAULT_OUT, help="output directory (analysis/out)")
+    parser.add_argument("--out", type=Path, default=DEFAULT_OUT, help="output directory (analysis/out)")
     parser.add_argument("--reward-threshold", type=float, default=DEFAULT_REWARD_THRESHOLD,
                         help="mean training episode reward for the sample-efficiency table (default 10000)")
     parser.add_argument("--success-threshold", type=float, default=DEFAULT_SUCCESS_THRESHOLD,

@@ -11,10 +11,10 @@ from __future__ import annotations
 import math
 from typing import Any, Optional, Sequence
 
-from analysis import collect
 from analysis.collect import Run
 from analysis.formatting import fmt, markdown_table
 from analysis.labels import method_label
+from analysis.summary_stats import median_cost_of_transport
 
 # issue-13 preset -> the thesis-table experiment its runs are paired with
 PAIRED_WITH = {"energy_plain": "table_4_3", "robust_plain": "table_4_3", "robust_slope": "table_4_7",
@@ -29,7 +29,7 @@ def _summary(run: Run) -> dict[str, float]:
         "trials": float(len(trials)),
         "success_rate": float(reached.mean()) if len(trials) else math.nan,
         "goal_time_s": float(trials.loc[reached, "goal_time_s"].mean()) if reached.any() else math.nan,
-        "cost_of_transport": collect.median_cost_of_transport([trials]),
+        "cost_of_transport": median_cost_of_transport([trials]),
     }
 
 

@@ -12,10 +12,11 @@ from typing import Any, Sequence
 
 import pandas as pd
 
-from analysis import collect
 from analysis.collect import Run
+from analysis.grouping import table_of
 from analysis.formatting import fmt
 from analysis.labels import method_label, method_rank
+from analysis.summary_stats import bootstrap_ci, finite_mean, median_cost_of_transport, wilson_ci
 from gaitlab import runs
 
 NOMINAL = "nominal"
@@ -78,7 +79,7 @@ def robustness_rows(loaded: Sequence[Run], by_seed: bool = False) -> list[dict[s
         nominal = [(NOMINAL, "as trained", run.policy, run.trials())]
         for extra in runs.extra_evaluations(run.root):
             nominal.append((NOMINAL, "as trained", extra, runs.load_trials(run.root, extra)))
-        table = collect.table_of(run) or "other"
+        table = table_of(run) or "other"
         for tag, setting, policy, trials in nominal + evaluations:
             key = (table, str(run.get("method.name")), training_setting(run), tag, setting, policy,
                    run.seed if by_seed else None)
@@ -91,15 +92,15 @@ def robustness_rows(loaded: Sequence[Run], by_seed: bool = False) -> list[dict[s
         final_x = [float(t["final_x_m"].mean()) for t in frames]
         successes = sum(int(t["reached_goal"].astype(bool).sum()) for t in frames)
         n = sum(len(t) for t in frames)
-        low, high = collect.wilson_ci(successes, n)
-        x_low, x_high = collect.bootstrap_ci(final_x)
+        low, high = wilson_ci(successes, n)
+        x_low, x_high = bootstrap_ci(final_x)
         rows.append({
             "table": key[0], "method": key[1], "trained_with": key[2], "evaluation": key[3], "evaluated_with": key[4],
             "policy": key[5], "seeds": ", ".join(str(s) for s in sorted(seeds[key])), "trials": n,
-            "mean_final_x_m": collect.finite_mean(final_x), "mean_final_x_m_ci_low": x_low, "mean_final_x_m_ci_high": x_high,
+            "mean_final_x_m": finite_mean(final_x), "mean_final_x_m_ci_low": x_low, "mean_final_x_m_ci_high": x_high,
             "successes": successes, "success_rate": successes / n if n else math.nan,
             "success_rate_ci_low": low, "success_rate_ci_high": high,
-            "median_cost_of_transport": collect.median_cost_of_transport(frames),
+            "median_cost_of_transport": median_cost_of_transport(frames),
         })
     return rows
 

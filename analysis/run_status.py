@@ -29,7 +29,7 @@ import yaml
 if __package__ in (None, ""):  # run as a script: make the repository importable
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from analysis import collect  # noqa: E402
+from analysis.collect import DEFAULT_OUT, DEFAULT_ROOTS  # noqa: E402
 from analysis.formatting import fmt_int, markdown_table  # noqa: E402
 from analysis.slope_screen import window_numbers  # noqa: E402
 from gaitlab import runs  # noqa: E402
@@ -286,10 +286,10 @@ def build_status(roots: Sequence[Path], plan: Path = PLAN) -> tuple[str, list[di
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """CLI entry: print the status table and write it to ``--out``."""
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("roots", nargs="*", type=Path, default=list(collect.DEFAULT_ROOTS),
+    parser.add_argument("roots", nargs="*", type=Path, default=list(DEFAULT_ROOTS),
                         help="directories searched for run directories (default: the repository's multirun/)")
     parser.add_argument("--plan", type=Path, default=PLAN, help=f"the planned runs (default {PLAN.name})")
-    parser.add_argument("--out", type=Path, default=collect.DEFAULT_OUT, help="output directory (analysis/out)")
+    parser.add_argument("--out", type=Path, default=DEFAULT_OUT, help="output directory (analysis/out)")
     args = parser.parse_args(argv)
     if not args.plan.is_file():
         parser.error(f"--plan: {args.plan} does not exist; pass a YAML list of planned runs (see {PLAN})")

@@ -21,10 +21,10 @@ from typing import Any, Optional, Sequence
 
 import pandas as pd
 
-from analysis import collect
 from analysis.ablation import seeds_fisher_p, seeds_rank_p
 from analysis.collect import Run
 from analysis.formatting import fmt, fmt_int, fmt_p, markdown_table
+from analysis.grouping import comparable_config, format_value
 from analysis.training_episodes import slope_training_runs
 from gaitlab import runs
 
@@ -144,10 +144,10 @@ def restored_keys(row: Run, bundle: Optional[Run]) -> str:
     (the budget aside): the switch it puts back."""
     if bundle is None:
         return "?"
-    mine = collect.comparable_config(row, ("eval",))
-    theirs = collect.comparable_config(bundle, ("eval",))
+    mine = comparable_config(row, ("eval",))
+    theirs = comparable_config(bundle, ("eval",))
     keys = sorted(k for k in set(mine) | set(theirs) if k != "train.total_timesteps" and mine.get(k) != theirs.get(k))
-    return ", ".join(f"{k}={collect._format_value(mine.get(k))}" for k in keys) or "nothing"
+    return ", ".join(f"{k}={format_value(mine.get(k))}" for k in keys) or "nothing"
 
 
 def replayed_steps(run: Run, bundle: Optional[Run]) -> float:

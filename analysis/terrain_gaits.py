@@ -16,7 +16,8 @@ from typing import Any, Collection, Optional, Sequence
 import numpy as np
 import pandas as pd
 
-from analysis.collect import Group, Run
+from analysis.collect import Run
+from analysis.grouping import Group
 from analysis.falls import FLAT, RAMP
 from analysis.formatting import fmt, markdown_table
 from analysis.labels import method_label

@@ -14,7 +14,6 @@ from __future__ import annotations
 
 from typing import Any, Sequence
 
-from analysis import collect
 from analysis.collect import Run
 from analysis.formatting import fmt, fmt_int, markdown_table
 from analysis.labels import method_label

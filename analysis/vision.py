@@ -31,7 +31,8 @@ import pandas as pd
 from scipy import stats
 
 from analysis.ablation import seeds_rank_p
-from analysis.collect import Group, Run, is_ablation, sweep_directory
+from analysis.collect import Run
+from analysis.grouping import Group, is_ablation, sweep_directory
 from analysis.formatting import fmt, fmt_p, markdown_table, provenance, seeds_text
 from analysis.labels import method_label
 

@@ -21,8 +21,11 @@ import pytest
 import yaml
 from scipy import stats
 
-from analysis import (ablation, algorithms, collect, falls, formatting, gaits, make_figures, make_tables, pairs,
+from analysis import (ablation, algorithms, falls, formatting, gaits, make_figures, make_tables, pairs,
                       robustness, slope_screen, training_episodes, vision)
+from analysis.collect import Run, load_runs
+from analysis.grouping import group_runs, table_of
+from analysis.summary_stats import bootstrap_ci, wilson_ci
 from gaitlab import runs
 
 REPO = Path(__file__).resolve().parents[2]
@@ -151,21 +154,21 @@ def test_an_evaluation_with_the_final_statistics_is_a_row_of_its_own(tmp_path):
 def test_runs_without_done_are_not_read(tmp_path):
     run = _copy_run("table_4_3/plain-cpg/seed=0", tmp_path / "plain-cpg" / "seed=0")
     (run / "done").unlink()
-    assert collect.load_runs([tmp_path]) == []
+    assert load_runs([tmp_path]) == []
 
 
 def test_wilson_interval_and_seeded_bootstrap():
-    low, high = collect.wilson_ci(0, 50)
+    low, high = wilson_ci(0, 50)
     assert low == 0.0 and high == pytest.approx(0.0713, abs=1e-3)
-    low, high = collect.wilson_ci(49, 50)
+    low, high = wilson_ci(49, 50)
     assert low == pytest.approx(0.8950, abs=1e-3) and high == pytest.approx(0.9965, abs=1e-3)
-    first = collect.bootstrap_ci([8.0, 9.5, 9.9])
-    assert first == collect.bootstrap_ci([8.0, 9.5, 9.9]) and 8.0 <= first[0] < first[1] <= 9.9
-    assert all(v != v for v in collect.bootstrap_ci([9.0]))  # one seed: no interval (NaN)
+    first = bootstrap_ci([8.0, 9.5, 9.9])
+    assert first == bootstrap_ci([8.0, 9.5, 9.9]) and 8.0 <= first[0] < first[1] <= 9.9
+    assert all(v != v for v in bootstrap_ci([9.0]))  # one seed: no interval (NaN)
 
 
 def test_simulated_hours_count_action_repeat():
-    run = collect.Run(root=Path("."), base=Path("."), config={"control": {"action_repeat": 4},
+    run = Run(root=Path("."), base=Path("."), config={"control": {"action_repeat": 4},
                                                                "sim": {"frequency_hz": 500}}, meta={})
     assert run.sim_hours_per_timestep * 10_000_000 == pytest.approx(10_000_000 * 4 / 500 / 3600)
     table_4_7 = pd.read_csv(EXPECTED / "sample_efficiency.csv")
@@ -254,7 +257,7 @@ def test_robustness_table_sets_each_perturbation_beside_the_nominal_evaluation()
 
 
 def test_robustness_rows_by_seed_split_the_pooled_rows_without_losing_a_trial():
-    loaded = collect.load_runs([RUNS])
+    loaded = load_runs([RUNS])
     pooled = {(r["evaluation"], r["policy"]): r for r in robustness.robustness_rows(loaded) if r["method"] == "cpg_mod"}
     per_seed = [r for r in robustness.robustness_rows(loaded, by_seed=True) if r["method"] == "cpg_mod"]
     assert {r["seeds"] for r in per_seed} == {"0", "1"}
@@ -292,7 +295,7 @@ def test_robustness_rows_keep_a_run_of_an_ablation_row_apart_from_the_default_ru
     _copy_run("table_4_3/plain-cpg_mod/seed=0", tmp_path / "table_4_3" / "plain-cpg_mod" / "seed=0")
     code_env = _copy_run("table_4_3/plain-cpg_mod/seed=0", tmp_path / "table_4_3_code_env" / "plain-cpg_mod" / "seed=0")
     _edit_config(code_env, "variant", "code_env_mod")
-    rows = [r for r in robustness.robustness_rows(collect.load_runs([tmp_path])) if r["evaluation"] == "imu_noise"]
+    rows = [r for r in robustness.robustness_rows(load_runs([tmp_path])) if r["evaluation"] == "imu_noise"]
     assert sorted(r["trained_with"] for r in rows if r["policy"] == "deterministic") == ["ablation=code_env_mod", "none"]
     assert {r["seeds"] for r in rows} == {"0"} and {r["trials"] for r in rows} == {3}
 
@@ -312,7 +315,7 @@ def test_issue_13_runs_are_paired_with_the_default_run_of_their_seed_and_policy(
     _edit_config(unpaired, "experiment_name", "energy_plain")
     _edit_config(unpaired, "seed", 7)
 
-    rows = pairs.paired_rows(collect.load_runs([tmp_path]))
+    rows = pairs.paired_rows(load_runs([tmp_path]))
     assert len(rows) == 1  # seed 7 has no default run to compare with
     row = rows[0]
     assert (row["experiment"], row["paired_with"], row["seed"], row["policy"]) == ("energy_plain", "table_4_3", 0, "deterministic")
@@ -348,7 +351,7 @@ def test_blind_runs_are_set_beside_the_seeing_runs_of_the_same_config_path_by_pa
     other = _slope_run(tmp_path, "vision_ablation", 5, False, [9.0, 9.0, 9.0, 9.0])
     _edit_config(other, "ppo.learning_rate", 0.001)  # differs in more than env.vision: no seeing row to pair with
 
-    groups = [g for groups in collect.group_runs(collect.load_runs([tmp_path])).values() for g in groups]
+    groups = [g for groups in group_runs(load_runs([tmp_path])).values() for g in groups]
     pooled, by_seed = vision.vision_rows(groups)
     assert len(pooled) == 1
     row = pooled[0]
@@ -381,7 +384,7 @@ def test_runs_that_walked_other_paths_are_not_compared_seed_by_seed(tmp_path, ca
     _slope_run(tmp_path, "table_4_7", 0, True, [2.0, 3.0, 4.0, 1.0])
     _slope_run(tmp_path, "table_4_7", 1, True, [2.0, 3.0, 4.0, 1.0], path_seeds=(5, 6, 7, 8))
     _slope_run(tmp_path, "vision_ablation", 0, False, [1.0, 2.0, 3.0, 1.0])
-    groups = [g for groups in collect.group_runs(collect.load_runs([tmp_path])).values() for g in groups]
+    groups = [g for groups in group_runs(load_runs([tmp_path])).values() for g in groups]
     pooled, by_seed = vision.vision_rows(groups)
     assert [(r["blind_seed"], r["seeing_seed"]) for r in by_seed] == [(0, 0)]
     assert pooled[0]["paths"] == 0  # no path was walked by all three runs
@@ -419,7 +422,7 @@ def test_training_episodes_are_bucketed_by_the_timestep_they_ended_at(tmp_path):
                                                            "300.0,800,2.0,1200,1.5,False,True\n"
                                                            "900.0,2000,5.0,3200,10.2,True,False\n"
                                                            "500.0,1000,7.0,3900,3.0,False,False\n")
-    rows = training_episodes.episode_rows(collect.load_runs([tmp_path]), bucket_steps=2000)
+    rows = training_episodes.episode_rows(load_runs([tmp_path]), bucket_steps=2000)
     assert [(r["run"], r["from_timesteps"], r["episodes"]) for r in rows] == [
         ("slope/seed=0", 0, 2), ("slope/seed=0", 2000, 2)]
     first, second = rows
@@ -434,7 +437,7 @@ def test_training_episodes_are_bucketed_by_the_timestep_they_ended_at(tmp_path):
     shutil.copy(run / "train" / "monitor.csv", copy / "train" / "monitor.csv")
     meta = json.loads((copy / "meta.json").read_text())
     (copy / "meta.json").write_text(json.dumps({**meta, "copied_from": {"run_dir": "slope/seed=0", "timesteps": 1200}}))
-    rows = training_episodes.episode_rows(collect.load_runs([tmp_path]), bucket_steps=2000)
+    rows = training_episodes.episode_rows(load_runs([tmp_path]), bucket_steps=2000)
     assert [(r["run"], r["from_timesteps"], r["episodes"]) for r in rows] == [
         ("copy/seed=0", 2000, 2), ("slope/seed=0", 0, 2), ("slope/seed=0", 2000, 2)]
 
@@ -546,7 +549,7 @@ def test_the_verdict_names_the_algorithm_reaching_ppos_rate_in_the_fewest_steps_
 def test_algorithm_figure_draws_each_algorithm_of_a_table_and_method(ppo_and_sac, tmp_path, capsys):
     made = make_figures.make_figures([ppo_and_sac], tmp_path / "out", only=["fig_algorithms"])
     assert made["fig_algorithms"].stat().st_size > 5000
-    groups = [g for g in collect.group_runs(collect.load_runs([ppo_and_sac]), training_only=True)["table_4_3"]]
+    groups = [g for g in group_runs(load_runs([ppo_and_sac]), training_only=True)["table_4_3"]]
     assert sorted(g.algo for g in groups) == ["ppo", "sac"]
     # the wall-clock panel's curve: the mean reward of the last 100 episodes against monitor t in hours
     clock = make_figures._rolling_reward_over_time(next(g for g in groups if g.algo == "sac").runs[0])
@@ -565,7 +568,7 @@ def test_only_ppo_runs_write_no_algorithm_table(tmp_path):
 def test_off_policy_hyperparameters_split_rows_and_ppos_unread_algo_keys_do_not(ppo_and_sac):
     _edit_config(ppo_and_sac / "sac" / "seed=1", "algo.learning_rate", 0.0003)
     _edit_config(ppo_and_sac / "ppo" / "seed=1", "algo.learning_rate", 0.0003)  # PPO reads ppo.*, not algo.*
-    groups = collect.group_runs(collect.load_runs([ppo_and_sac]))["table_4_3"]
+    groups = group_runs(load_runs([ppo_and_sac]))["table_4_3"]
     assert [(g.label, len(g.runs)) for g in groups] == [
         ("PPO+CPG+mod", 2), ("SAC+CPG+mod (algo.learning_rate=0.0003)", 1),
         ("SAC+CPG+mod (algo.learning_rate=0.00073)", 1)]
@@ -644,11 +647,11 @@ def test_a_trial_that_ends_past_the_corridor_without_falling_left_the_path(tmp_p
                                                                  "2,1000002,2.5,0.4,False,,False,40.0,1,1.0\n"  # ran out of time
                                                                  "3,1000003,10.0,0.99,True,30.0,False,30.0,1,1.0\n")
     _edit_config(run_dir, "env.corridor_half_width_m", 1.0)
-    (run,) = [r for r in collect.load_runs([tmp_path]) if r.evaluation is None]
+    (run,) = [r for r in load_runs([tmp_path]) if r.evaluation is None]
     assert falls.corridor_of(run) == 1.0
     assert falls.run_places(run).off_path == 1
     _edit_config(run_dir, "eval.ignore_corridor", True)  # the trials ran without a corridor: none left by it
-    (run,) = [r for r in collect.load_runs([tmp_path]) if r.evaluation is None]
+    (run,) = [r for r in load_runs([tmp_path]) if r.evaluation is None]
     assert falls.corridor_of(run) is None and falls.run_places(run).off_path == 0
 
 
@@ -660,7 +663,7 @@ def test_a_trace_that_disagrees_with_the_regenerated_path_places_only_its_own_tr
     _write(run / "eval" / "trials.csv", TRIALS_HEADER + f"0,1000000,1.0,0.0,False,,True,1.0,1.0,1.0\n"
                                                         f"1,1000001,4.3,0.0,False,,True,{last_t},1.0,1.0\n"
                                                         f"2,1000002,10.0,0.0,True,30.0,False,30.0,1.0,1.0\n")
-    [loaded] = collect.load_runs([tmp_path])
+    [loaded] = load_runs([tmp_path])
     placed = falls.run_places(loaded)
     assert (placed.trials, placed.places, placed.fell, placed.checked) == (3, ["unplaced", "ramp end"], 2, False)
 
@@ -669,16 +672,16 @@ def test_slope_gait_figures_take_a_successful_trial_from_any_table(tmp_path):
     """Figures 4.7/4.8 prefer Table 4.5's runs, but not a failed one over Table 4.7's success."""
     for table in ("table_4_5", "table_4_7"):
         _copy_run(f"{table}/slope-cpg_mod/seed=0", tmp_path / table / "slope-cpg_mod" / "seed=0")
-    groups = [g for groups in collect.group_runs(collect.load_runs([tmp_path])).values() for g in groups]
+    groups = [g for groups in group_runs(load_runs([tmp_path])).values() for g in groups]
     run, _, success = make_figures.best_trace(groups, ("table_4_5", "table_4_7"))
-    assert collect.table_of(run) == "table_4_5" and not success  # both failed: the first table's
+    assert table_of(run) == "table_4_5" and not success  # both failed: the first table's
     trials_csv = tmp_path / "table_4_7" / "slope-cpg_mod" / "seed=0" / "eval" / "trials.csv"
     trials = pd.read_csv(trials_csv)
     trials.loc[1, ["reached_goal", "goal_time_s"]] = [True, 0.2]
     trials.to_csv(trials_csv, index=False)
-    groups = [g for groups in collect.group_runs(collect.load_runs([tmp_path])).values() for g in groups]
+    groups = [g for groups in group_runs(load_runs([tmp_path])).values() for g in groups]
     run, _, success = make_figures.best_trace(groups, ("table_4_5", "table_4_7"))
-    assert collect.table_of(run) == "table_4_7" and success
+    assert table_of(run) == "table_4_7" and success
 
 
 def test_slope_gait_figures_show_a_successful_ppo_cpg_trial_only_when_no_ppo_cpg_mod_trial_succeeded(tmp_path):
@@ -688,7 +691,7 @@ def test_slope_gait_figures_show_a_successful_ppo_cpg_trial_only_when_no_ppo_cpg
     shutil.copy(mod / "eval" / "trace.csv", plain / "eval" / "trace.csv")  # the fixture keeps cpg_mod's trace only
 
     def chosen() -> tuple[str, bool]:
-        groups = [g for groups in collect.group_runs(collect.load_runs([tmp_path])).values() for g in groups]
+        groups = [g for groups in group_runs(load_runs([tmp_path])).values() for g in groups]
         run, _, success = make_figures.best_trace(groups, ("table_4_5", "table_4_7"))
         return str(run.get("method.name")), success
 
@@ -797,7 +800,7 @@ def slope_screen_runs(tmp_path: Path) -> Path:
 
 
 def test_slope_screen_rows_sit_between_the_bundle_and_gaitlabs_run_cut_to_the_screens_budget(slope_screen_runs):
-    rows = slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000)
+    rows = slope_screen.screen_rows(load_runs([slope_screen_runs]), window=2000)
     assert [r["row"] for r in rows] == ["all five switches (code_env_slope)", "none (gaitlab's slope defaults, Table 4.7)",
                                         "code_env_slope_minus_stand"]
     bundle, gaitlab, row = rows
@@ -820,7 +823,7 @@ def test_slope_screen_is_a_table_and_a_figure_and_a_missing_gap_gives_no_kept_sh
     assert list(pd.read_csv(out / "slope_screen.csv")["row"])[-1] == "code_env_slope_minus_stand"
     made = make_figures.make_figures([slope_screen_runs], out, only=["fig_slope_screen", "fig_slope_screen_standing"])
     assert made["fig_slope_screen"].stat().st_size > 5000 and made["fig_slope_screen_standing"].stat().st_size > 5000
-    curves = {c["role"]: c for c in slope_screen.screen_curves(collect.load_runs([slope_screen_runs]), bucket_steps=2000)}
+    curves = {c["role"]: c for c in slope_screen.screen_curves(load_runs([slope_screen_runs]), bucket_steps=2000)}
     assert curves["bundle"]["curve"]["mean_final_x_m"].tolist() == [0.2, 7.25]  # 4,100 is past the budget
     assert curves["gaitlab"]["curve"]["from_timesteps"].tolist() == [0, 2000]
     assert (curves["row"]["label"], curves["row"]["seed"]) == ("code_env_slope_minus_stand", 0)
@@ -834,7 +837,7 @@ def test_a_screen_row_says_how_long_it_replays_the_bundle_s_run_of_its_seed(slop
     _slope_copy(slope_screen_runs / "ablation_slope_screen" / late["variant"] / "slope-cpg_mod" / "seed=0", late,
                 "4,100,1.0,1500,0.2,False,True\n5,100,2.0,2500,4.0,False,False\n6,100,3.0,3950,4.2,False,False\n",
                 timesteps=4000)
-    rows = {r["row"]: r for r in slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000)}
+    rows = {r["row"]: r for r in slope_screen.screen_rows(load_runs([slope_screen_runs]), window=2000)}
     assert rows[late["variant"]]["replays_bundle_until"] == 2500
     assert rows["code_env_slope_minus_stand"]["replays_bundle_until"] == 0  # its first episode ends at 3.0 m, not 0.2
     assert math.isnan(rows["all five switches (code_env_slope)"]["replays_bundle_until"])
@@ -848,7 +851,7 @@ def test_the_screen_history_says_window_by_window_how_training_episodes_ended(sl
     # the fixture's runs: 0.2-s episodes at 500 Hz, 4 physics steps per action: a 100-step episode lasted the limit (25)
     row = slope_screen_runs / "ablation_slope_screen" / "code_env_slope_minus_stand" / "slope-cpg_mod" / "seed=0"
     _edit_config(row, "env.time_limit_s", 2.0)  # 250 steps: its second episode (100 steps, 2.0 m) ended otherwise
-    history = slope_screen.screen_history(collect.load_runs([slope_screen_runs]), window=2000)
+    history = slope_screen.screen_history(load_runs([slope_screen_runs]), window=2000)
     assert [(r["row"], r["from_timesteps"]) for r in history][::2] == [
         ("all five switches (code_env_slope)", 0), ("none (gaitlab's slope defaults, Table 4.7)", 0),
         ("code_env_slope_minus_stand", 0)]
@@ -871,7 +874,7 @@ def test_the_screen_history_says_window_by_window_how_training_episodes_ended(sl
     assert standing == {("all five switches (code_env_slope)", 0): True, ("code_env_slope_minus_stand", 0): False,
                         ("none (gaitlab's slope defaults, Table 4.7)", 0): True}
     assert not any(slope_screen.stood(history, time_limit_share=0.6).values())
-    rows = slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000)
+    rows = slope_screen.screen_rows(load_runs([slope_screen_runs]), window=2000)
     summary = {r["row"]: r for r in slope_screen.seed_summary(rows, history=history)}
     assert (summary["code_env_slope_minus_stand"]["stood"], summary["all five switches (code_env_slope)"]["stood"]) == (0, 1)
     assert summary["code_env_slope_minus_stand"]["stood_fisher_p_vs_bundle"] == pytest.approx(1.0)  # 0/1 against 1/1
@@ -885,9 +888,9 @@ def test_the_time_limit_in_monitor_steps_follows_the_policy_rate(slope_screen_ru
     run = slope_screen_runs / "ablation_slope_screen" / "code_env_slope_minus_stand" / "slope-cpg_mod" / "seed=0"
     _edit_config(run, "env.time_limit_s", 20.0)
     _edit_config(run, "control.action_repeat", 1)
-    assert slope_screen.time_limit_steps(collect.load_runs([run])[0]) == 10_000  # 20 s at 500 Hz, one step per action
+    assert slope_screen.time_limit_steps(load_runs([run])[0]) == 10_000  # 20 s at 500 Hz, one step per action
     _edit_config(run, "control.action_repeat", 4)
-    assert slope_screen.time_limit_steps(collect.load_runs([run])[0]) == 2_500
+    assert slope_screen.time_limit_steps(load_runs([run])[0]) == 2_500
     episodes = pd.DataFrame({"l": [2_500, 2_500, 2_500, 900], "fell": [False, True, False, False],
                              "reached_goal": [False, False, True, False]})
     assert slope_screen.episode_ends(episodes, 2_500).tolist() == ["time_limit", "fell", "goal", "other"]
@@ -900,7 +903,7 @@ def test_the_blind_bundle_s_long_run_stands_in_for_its_screen_row_cut_to_the_bud
     _slope_copy(slope_screen_runs / "vision_ablation_code_env" / "slope-cpg_mod" / "seed=0", bundle,
                 "1,100,1.0,1000,0.1,False,True\n2,100,2.0,2500,0.3,False,True\n3,100,3.0,3900,0.6,False,False\n"
                 "4,100,4.0,8000,9.0,False,False\n", timesteps=10_000)
-    rows = slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000)
+    rows = slope_screen.screen_rows(load_runs([slope_screen_runs]), window=2000)
     assert [r["row"] for r in rows][2:] == ["code_env_slope_blind", "code_env_slope_minus_stand"]
     blind = rows[2]
     # episodes ending in (2000, 4000]: 0.3 m (fell) and 0.6 m; the 9 m one at 8,000 is past the screen's budget
@@ -909,7 +912,7 @@ def test_the_blind_bundle_s_long_run_stands_in_for_its_screen_row_cut_to_the_bud
     assert blind["run"] == "vision_ablation_code_env/slope-cpg_mod/seed=0"
     summary = {r["row"]: r for r in slope_screen.seed_summary(rows)}
     assert (summary["code_env_slope_blind"]["escaped"], summary["code_env_slope_blind"]["n_seeds"]) == (0, 1)
-    curves = [c for c in slope_screen.screen_curves(collect.load_runs([slope_screen_runs]), bucket_steps=2000)
+    curves = [c for c in slope_screen.screen_curves(load_runs([slope_screen_runs]), bucket_steps=2000)
               if c["label"] == "code_env_slope_blind"]
     assert len(curves) == 1 and curves[0]["curve"]["mean_final_x_m"].tolist() == pytest.approx([0.1, 0.45])
 
@@ -928,7 +931,7 @@ def _screen_seed_1(root: Path) -> None:
 
 def test_a_seed_without_long_runs_takes_the_screens_own_code_env_slope_row_as_its_bundle(slope_screen_runs):
     _screen_seed_1(slope_screen_runs)
-    rows = [r for r in slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000) if r["seed"] == 1]
+    rows = [r for r in slope_screen.screen_rows(load_runs([slope_screen_runs]), window=2000) if r["seed"] == 1]
     assert [r["row"] for r in rows] == ["all five switches (code_env_slope)", "code_env_slope_minus_stand"]
     assert rows[0]["run"] == "ablation_slope_screen/code_env_slope/slope-cpg_mod/seed=1"
     assert rows[0]["eval_trials"] > 0  # a reference trained in the screen was evaluated at its budget
@@ -943,21 +946,21 @@ def test_the_screens_default_row_with_other_ppo_values_is_a_row_not_gaitlabs_ref
            "env.start_pose": "pattern"}
     _slope_copy(screen / "default" / "slope-cpg_mod" / "seed=1", {**own, "variant": "default", "ppo.n_steps": 65536},
                 "1,100,1.0,3000,0.2,False,True\n", timesteps=4000)
-    rows = {r["row"]: r for r in slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000)
+    rows = {r["row"]: r for r in slope_screen.screen_rows(load_runs([slope_screen_runs]), window=2000)
             if r["seed"] == 1}
     default = rows["default (gaitlab's slope env with Table 4.4's PPO values)"]
     assert "ppo.n_steps=65536" in default["restores"] and slope_screen.ROLES["gaitlab"] not in rows
     assert math.isnan(rows["code_env_slope_minus_stand"]["kept"])  # no reference of gaitlab's setup on seed 1
     _slope_copy(screen / "gaitlab_env_slope" / "slope-cpg_mod" / "seed=1", {**own, "variant": "gaitlab_env_slope"},
                 "1,100,1.0,3000,0.5,False,True\n", timesteps=4000)
-    rows = {r["row"]: r for r in slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000)
+    rows = {r["row"]: r for r in slope_screen.screen_rows(load_runs([slope_screen_runs]), window=2000)
             if r["seed"] == 1}
     assert rows[slope_screen.ROLES["gaitlab"]]["run"] == "ablation_slope_screen/gaitlab_env_slope/slope-cpg_mod/seed=1"
     assert rows["code_env_slope_minus_stand"]["kept"] == pytest.approx((1.5 - 0.5) / (6.0 - 0.5))
     # the row that differs from gaitlab's only in its PPO values is ranked against gaitlab's seeds 0 (1.5 m)
     # and 1 (0.5 m): its one seed (0.2 m) below both, 1 of C(3, 1) = 3 orderings, doubled
     summary = {r["row"]: r for r in slope_screen.seed_summary(
-        slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000))}
+        slope_screen.screen_rows(load_runs([slope_screen_runs]), window=2000))}
     assert summary[default["row"]]["rank_p_vs_gaitlab"] == pytest.approx(2 / 3)
 
 
@@ -968,7 +971,7 @@ def test_a_gaitlab_reference_trained_with_other_ppo_values_than_the_bundle_is_re
            "variant": "gaitlab_env_slope", "env.start_pose": "pattern", "ppo.batch_size": 8192}
     _slope_copy(slope_screen_runs / "ablation_slope_screen" / "gaitlab_env_slope" / "slope-cpg_mod" / "seed=1", own,
                 "1,100,1.0,3000,0.5,False,True\n", timesteps=4000)
-    rows = slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000)
+    rows = slope_screen.screen_rows(load_runs([slope_screen_runs]), window=2000)
     assert slope_screen.ROLES["gaitlab"] not in {r["row"] for r in rows}
     assert all(math.isnan(r["kept"]) for r in rows if r["row"] == "code_env_slope_minus_stand")
     mismatched = next(r for r in rows if r["row"] == "gaitlab_env_slope")  # shown as a row of its own
@@ -1070,7 +1073,7 @@ def test_run_status_cli_writes_its_table_and_names_a_malformed_plan(status_runs,
 def test_the_screen_counts_per_row_the_seeds_that_left_the_fall_basin_and_tests_them_against_the_bundle(
         slope_screen_runs, tmp_path):
     _screen_seed_1(slope_screen_runs)
-    rows = slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000)
+    rows = slope_screen.screen_rows(load_runs([slope_screen_runs]), window=2000)
     summary = {r["row"]: r for r in slope_screen.seed_summary(rows)}
     bundle = summary["all five switches (code_env_slope)"]
     gaitlab = summary["none (gaitlab's slope defaults, Table 4.7)"]
@@ -1111,7 +1114,7 @@ def test_gait_tables_say_which_evaluations_they_leave_out_for_want_of_a_trace(tm
     gaits_table = (out / "gaits.md").read_text()
     assert "| table_4_3/plain-cpg_mod/seed=0 |" in gaits_table and "| table_4_7/slope-cpg_mod/seed=0 |" not in gaits_table
     assert "Left out for want of their recorded trial" in gaits_table and "1 evaluation(s), table_4_7 1." in gaits_table
-    groups = [g for groups in collect.group_runs(collect.load_runs([root])).values() for g in groups]
+    groups = [g for groups in group_runs(load_runs([root])).values() for g in groups]
     assert gaits.untraced_evaluations(groups) == ["table_4_7/slope-cpg_mod/seed=0 (deterministic)"]
     assert gaits.untraced_evaluations(groups, env="plain") == []
     assert gaits.untraced_note([]) == ""
@@ -1180,7 +1183,7 @@ def test_the_screen_counts_the_seeds_whose_evaluation_reached_10_m_against_gaitl
     trials.loc[1, "reached_goal"] = True  # one of its three sampled trials reached 10 m
     trials.to_csv(runs.RunPaths(started).trials, index=False)
     summary = {r["row"]: r for r in slope_screen.seed_summary(
-        slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000))}
+        slope_screen.screen_rows(load_runs([slope_screen_runs]), window=2000))}
     gaitlab, started_row = summary[slope_screen.ROLES["gaitlab"]], summary["residual_start"]
     # gaitlab's seed 0 is Table 4.7's longer run, evaluated at its own budget: only seed 1 counts
     assert (gaitlab["succeeded_seeds"], gaitlab["evaluated_seeds"]) == (0, 1)
@@ -1199,7 +1202,7 @@ def test_a_seed_s_own_screen_reference_row_wins_over_a_longer_run_of_that_seed(s
            "variant": "gaitlab_env_slope"}
     _slope_copy(slope_screen_runs / "ablation_slope_screen" / "gaitlab_env_slope" / "slope-cpg_mod" / "seed=0", own,
                 "1,100,1.0,3000,0.25,False,True\n", timesteps=4000)
-    rows = slope_screen.screen_rows(collect.load_runs([slope_screen_runs]), window=2000)
+    rows = slope_screen.screen_rows(load_runs([slope_screen_runs]), window=2000)
     gaitlab = next(r for r in rows if r["row"] == slope_screen.ROLES["gaitlab"])
     # the screen's row, evaluated at the budget, and not Table 4.7's 10,000-step run cut to it (1.0 and 2.0 m)
     assert gaitlab["run"] == "ablation_slope_screen/gaitlab_env_slope/slope-cpg_mod/seed=0"
