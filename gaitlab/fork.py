@@ -20,6 +20,7 @@ import shutil
 from pathlib import Path
 
 from gaitlab.config import Config, ConfigError, ForkConfig, to_yaml
+from gaitlab.runs.lifecycle import config_differences
 from gaitlab.runs import RunPaths, is_done, provenance, read_meta, update_meta
 
 log = logging.getLogger(__name__)
@@ -32,8 +33,6 @@ ADOPTABLE_DIFFERENCES = ("experiment_name", "variant", "fork")
 
 def adoption_differences(source: Path, cfg: Config) -> list[str]:
     """Training keys in which ``cfg`` differs from the run in ``source`` (see ADOPTABLE_DIFFERENCES)."""
-    from gaitlab.learn.train import config_differences
-
     return [d for d in config_differences(RunPaths(source).config.read_text(), cfg)
             if not any(d.startswith((f"{key}:", f"{key}.")) for key in ADOPTABLE_DIFFERENCES)]
 

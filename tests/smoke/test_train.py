@@ -329,7 +329,7 @@ def test_raising_the_budget_extends_a_finished_run_from_its_final_model(tmp_path
 
 def test_an_extension_killed_before_its_first_checkpoint_restarts_from_the_final_model(tmp_path):
     from gaitlab.learn.policy import load_run_config
-    from gaitlab.learn.train import prepare_run_dir
+    from gaitlab.runs.lifecycle import prepare_run_dir
 
     root = tmp_path / "run"
     gaitlab(*TINY, f"run_dir={root}")

@@ -91,6 +91,16 @@ def test_tables_without_runs_name_their_command_and_exit_0(tmp_path):
     assert not list((tmp_path / "out").glob("*.csv"))
 
 
+@pytest.mark.parametrize("entry", ["make_tables", "make_figures", "run_status"])
+def test_entry_points_run_as_modules_and_as_files_from_any_directory(entry, tmp_path):
+    as_module = [sys.executable, "-m", f"analysis.{entry}", "--help"]
+    as_file = [sys.executable, str(REPO / "analysis" / f"{entry}.py"), "--help"]
+    for command, cwd in ((as_module, REPO), (as_file, REPO), (as_file, tmp_path)):
+        result = subprocess.run(command, cwd=cwd, capture_output=True, text=True, timeout=120,
+                                env={**os.environ, "MPLBACKEND": "Agg"})
+        assert result.returncode == 0 and result.stdout.startswith("usage:"), (command, cwd, result.stderr)
+
+
 def _copy_run(source: str, target: Path) -> Path:
     shutil.copytree(RUNS / source, target)
     return target

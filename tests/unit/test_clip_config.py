@@ -31,7 +31,7 @@ def test_a_clip_interval_composes():
 
 def test_clip_settings_may_differ_when_a_run_resumes():
     from gaitlab.config import to_yaml
-    from gaitlab.learn.train import config_differences
+    from gaitlab.runs.lifecycle import config_differences
 
     saved = to_yaml(load_config([]))
     watching = load_config(["train.video_every=1000", "train.video_seconds=2", "train.video_fps=10", "video.distance_m=3"])

@@ -306,3 +306,35 @@ def test_the_basin_screen_is_round_2_cut_to_half_a_million_steps():
     assert (screen.experiment_name, screen.train.total_timesteps, screen.eval.episodes) == ("ablation_screen", 500_000, 10)
     assert screen.env == full.env and screen.ppo == full.ppo and screen.method == full.method
     assert screen.train.n_envs == full.train.n_envs == 1 and screen.env.start_pose == "stand"
+
+
+def test_every_task_has_one_runner_and_the_error_lists_them_all():
+    from gaitlab.app import TASK_RUNNERS, run_task
+    from gaitlab.config import TASKS
+
+    assert sorted(TASK_RUNNERS) == sorted(TASKS)
+    cfg = load_config()
+    cfg.task = "unknown"  # past the schema's check, as a stale caller would
+    with pytest.raises(ConfigError) as error:
+        run_task(cfg)
+    assert all(task in str(error.value) for task in TASKS)
+
+
+def test_execution_only_keys_come_from_the_field_marks():
+    import dataclasses
+
+    from gaitlab.config import EXECUTION_ONLY, EXECUTION_ONLY_KEYS, TrainConfig, marked_keys
+
+    assert EXECUTION_ONLY_KEYS == marked_keys(EXECUTION_ONLY)
+    marked = {f.name for f in dataclasses.fields(TrainConfig) if f.metadata.get(EXECUTION_ONLY)}
+    assert {"progress_bar", "update_threads", "checkpoint_every", "video_every"} <= marked
+    assert "n_envs" not in marked and "total_timesteps" not in marked  # they shape what is learnt
+    assert {"train.update_threads", "eval.n_workers", "collect.progress_bar"} <= set(EXECUTION_ONLY_KEYS)
+
+
+def test_flatten_gives_dotted_keys_with_tuples():
+    from gaitlab.config import flatten
+
+    flat = flatten(load_config(["env=slope"]))
+    assert flat["env.terrain.ramp_pitch_deg"] == (5.0, 10.0)
+    assert flat["env.name"] == "slope" and flat["seed"] == 0

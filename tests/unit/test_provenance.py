@@ -25,7 +25,7 @@ def test_outside_a_git_checkout_the_commit_is_unknown(monkeypatch):
 
 
 def test_a_best_model_saved_past_the_resumed_checkpoint_is_kept_and_marked(tmp_path):
-    from gaitlab.learn.train import note_best_model_past_checkpoint
+    from gaitlab.runs.lifecycle import note_best_model_past_checkpoint
 
     paths = runs.RunPaths(tmp_path)
     paths.best_model.write_bytes(b"policy")
@@ -38,7 +38,7 @@ def test_a_best_model_saved_past_the_resumed_checkpoint_is_kept_and_marked(tmp_p
 
 
 def test_a_best_model_from_before_the_checkpoint_is_left_as_it_is(tmp_path):
-    from gaitlab.learn.train import note_best_model_past_checkpoint
+    from gaitlab.runs.lifecycle import note_best_model_past_checkpoint
 
     paths = runs.RunPaths(tmp_path)
     paths.best_model.write_bytes(b"policy")

@@ -1,0 +1,39 @@
+"""Old runs' configs: keys added since a run was saved get the value it ran with."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from omegaconf import OmegaConf
+
+from gaitlab.config.schema import Config
+
+
+# Keys added after runs had been saved, whose default now differs from how those runs behaved:
+# a saved config.yaml without one of them gets the value it ran with (issue 10's switches).
+LEGACY_VALUES: dict[str, Any] = {
+    "method.action_mapping": "affine",
+    "method.residual_mapping": "centred",
+    "cpg.init_ranges": None,
+    "env.clip_observations": True,
+}
+
+
+def complete_saved_config(saved: dict[str, Any]) -> dict[str, Any]:
+    """A run's saved config with every key the current schema has: :data:`LEGACY_VALUES` for
+    keys that predate it, the schema defaults (which keep the old behaviour) for the rest."""
+    saved = OmegaConf.to_container(OmegaConf.create(saved), resolve=False) if not isinstance(saved, dict) else saved
+    patched = {**saved}
+    for dotted, value in LEGACY_VALUES.items():
+        node = patched
+        parts = dotted.split(".")
+        for part in parts[:-1]:
+            child = node.get(part)
+            if not isinstance(child, dict):
+                break
+            node[part] = child = dict(child)
+            node = child
+        else:
+            node.setdefault(parts[-1], value)
+    merged = OmegaConf.merge(OmegaConf.structured(Config), OmegaConf.create(patched))
+    return OmegaConf.to_container(merged, resolve=True)  # type: ignore[return-value]
