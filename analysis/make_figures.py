@@ -1,6 +1,7 @@
 """Regenerate the thesis's figures (3.3, 3.4, 3.7, 4.1-4.10) as PNGs from run directories.
 
     python analysis/make_figures.py                          # the committed multirun/ -> analysis/out/
+    python -m analysis.make_figures                          # the same, as a module (from the repository root)
     python analysis/make_figures.py multirun outputs --out /tmp/figs
     python analysis/make_figures.py --only fig_4_1 fig_3_7
 
@@ -28,8 +29,9 @@ from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 from matplotlib.ticker import EngFormatter, MaxNLocator  # noqa: E402
 
-if __package__ in (None, ""):  # run as a script: make `analysis` importable
-    sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+if __name__ == "__main__" and not __package__:  # started as a file: rerun as `python -m analysis.make_figures`
+    from as_module import rerun_as_module  # noqa: E402  (this file's folder, analysis/, is sys.path[0])
+    rerun_as_module(__file__)
 
 from analysis import ablation, slope_screen, vision  # noqa: E402
 from analysis.collect import DEFAULT_OUT, DEFAULT_ROOTS, Run, load_runs  # noqa: E402

@@ -2,6 +2,7 @@
 tables (ablations, robustness, algorithm comparison, falls by terrain) from runs.
 
     python analysis/make_tables.py                      # the committed multirun/
+    python -m analysis.make_tables                      # the same, as a module (from the repository root)
     python analysis/make_tables.py multirun outputs --out /tmp/tables
     python analysis/make_tables.py --reward-threshold 20000 --success-threshold 0.8
 
@@ -47,8 +48,9 @@ from typing import Any, Optional, Sequence
 
 import pandas as pd
 
-if __package__ in (None, ""):  # run as a script: make `analysis` importable
-    sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+if __name__ == "__main__" and not __package__:  # started as a file: rerun as `python -m analysis.make_tables`
+    from as_module import rerun_as_module  # noqa: E402  (this file's folder, analysis/, is sys.path[0])
+    rerun_as_module(__file__)
 
 from analysis import (ablation, algorithms, falls, gaits, pairs, robustness, slope_screen,  # noqa: E402
                       terrain_gaits, training_episodes, vision)

@@ -1,6 +1,7 @@
 """How far the runs the open issues ask for have got (``analysis/planned_runs.yaml``).
 
     python analysis/run_status.py            # -> analysis/out/run_status.md and .csv, and stdout
+    python -m analysis.run_status            # the same, as a module (from the repository root)
 
 Every run directory under the roots (finished or not: any directory with ``meta.json`` and
 ``config.yaml``) is matched to a planned cell by its config: ``experiment_name``, ``env.name``,
@@ -26,8 +27,9 @@ from typing import Any, Iterable, Optional, Sequence
 import pandas as pd
 import yaml
 
-if __package__ in (None, ""):  # run as a script: make the repository importable
-    sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+if __name__ == "__main__" and not __package__:  # started as a file: rerun as `python -m analysis.run_status`
+    from as_module import rerun_as_module  # noqa: E402  (this file's folder, analysis/, is sys.path[0])
+    rerun_as_module(__file__)
 
 from analysis.collect import DEFAULT_OUT, DEFAULT_ROOTS  # noqa: E402
 from analysis.formatting import fmt_int, markdown_table  # noqa: E402
