@@ -1,4 +1,4 @@
-# gaitlab: primary config. Values live in the groups; the schema (gaitlab/config.py)
+# gaitlab: primary config. Values live in the groups; the schema (gaitlab/config/)
 # types every key, so a typo or a wrong type fails before anything runs.
 defaults:
   - gaitlab_schema
@@ -6,8 +6,8 @@ defaults:
   - method: cpg
   - ppo: ${env}          # Table 4.2 on plain, Table 4.4 on slope
   - algo: ppo            # ppo (the thesis) | sac | td3 (extensions, conf/algo/)
-  - vae: default         # vision (issue 4): Table 3.1 VAE, Table 3.2 hyperparameters
-  - collect: default     # vision (issue 4): task=collect image dataset
+  - vae: default         # vision: Table 3.1 VAE, Table 3.2 hyperparameters
+  - collect: default     # vision: task=collect image dataset
   - _self_
   - experiment: null     # a thesis-table preset: experiment=table_4_3 | table_4_5 | table_4_7 | smoke
   - policy: null         # a shipped policy (conf/policy/): task=evaluate|video policy=plain_cpg_mod

@@ -8,7 +8,7 @@
 # Table 4.7's own run (multirun/table_4_7/), so it is not repeated here.
 defaults:
   - _self_
-  - /envs: one
+  - /vec: one
   # each slope row picks /ppo (Table 4.6's slope_small unless it says); ablation=default picks none
   # and so keeps env=slope's Table 4.4 values: gaitlab's env with Table 4.6 is ablation=gaitlab_env_slope
   - /ablation: code_env_slope

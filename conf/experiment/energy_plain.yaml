@@ -7,7 +7,7 @@
 # plain PPO+CPG gait measured (cost of transport 0.53, multirun/ablation_cpg/code_reward_n1/
 # plain-cpg/seed=0): enough to matter, small beside walking.
 defaults:
-  - /envs: one
+  - /vec: one
   - override /env: plain
   - override /ppo: plain
   - override /method: cpg_mod

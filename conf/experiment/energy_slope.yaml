@@ -7,7 +7,7 @@
 # energy_weight = 5 per joule, as on plain (that preset derives it); climbing costs more work per
 # metre than walking on the flat, so the term weighs more here on the ramps, as intended.
 defaults:
-  - /envs: one
+  - /vec: one
   - override /env: slope
   - override /ppo: slope_small
   - override /method: cpg_mod

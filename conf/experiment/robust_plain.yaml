@@ -3,10 +3,10 @@
 # setup otherwise (Table 4.2 hyperparameters, one env), 3·10^6 steps, seeds 3 and 4.
 #   python -m gaitlab --multirun experiment=robust_plain
 #   python -m gaitlab --multirun experiment=robustness "run_dir='multirun/robust_plain/plain-cpg_mod/seed=3'"
-# The perturbations: conf/training_perturb/issue13.yaml.
+# The perturbations: conf/training_perturb/noisy_robot.yaml.
 defaults:
-  - /envs: one
-  - /training_perturb: issue13
+  - /vec: one
+  - /training_perturb: noisy_robot
   - override /env: plain
   - override /ppo: plain
   - override /method: cpg_mod

@@ -3,8 +3,8 @@
 # experiment=robust_plain, Table 4.6 hyperparameters (Table 4.7's setup), 5·10^6 steps, seed 0.
 #   python -m gaitlab --multirun experiment=robust_slope
 defaults:
-  - /envs: one
-  - /training_perturb: issue13
+  - /vec: one
+  - /training_perturb: noisy_robot
   - override /env: slope
   - override /ppo: slope_small
   - override /method: cpg_mod

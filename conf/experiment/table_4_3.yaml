@@ -4,7 +4,7 @@
 # Each job is one seeded run of 3·10^6 timesteps (issue 10's budget; the thesis trained 10^7:
 # add train.total_timesteps=10000000); results land in multirun/table_4_3/.
 defaults:
-  - /envs: one
+  - /vec: one
   - override /env: plain
   - override /ppo: plain
 

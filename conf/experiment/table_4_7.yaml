@@ -4,7 +4,7 @@
 # Each job is one seeded run of 5·10^6 timesteps (issue 11's budget; the thesis trained 10^7:
 # add train.total_timesteps=10000000); results land in multirun/table_4_7/.
 defaults:
-  - /envs: one
+  - /vec: one
   - override /env: slope
   - override /ppo: slope_small
 

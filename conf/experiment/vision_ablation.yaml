@@ -5,7 +5,7 @@
 # analysis puts it in Table 4.7 as the row "PPO+CPG+mod (env.vision=false)".
 #   python -m gaitlab --multirun experiment=vision_ablation
 defaults:
-  - /envs: one
+  - /vec: one
   - override /env: slope
   - override /ppo: slope_small
   - override /method: cpg_mod

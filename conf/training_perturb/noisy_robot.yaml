@@ -1,5 +1,5 @@
 # @package _global_
-# Issue 13's training perturbations (experiment=robust_plain, robust_slope): IMU noise at the
+# Training perturbations of the robustness study (experiment=robust_plain, robust_slope): IMU noise at the
 # robustness target's level (0.05 rad / 0.2 rad/s), small joint noise and a drifting IMU bias;
 # per-episode randomisation around the thesis's nominal robot (friction 0.5, 25.6 kg).
 env:
