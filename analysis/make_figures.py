@@ -33,7 +33,7 @@ if __name__ == "__main__" and not __package__:  # started as a file: rerun as `p
     from as_module import rerun_as_module  # noqa: E402  (this file's folder, analysis/, is sys.path[0])
     rerun_as_module(__file__)
 
-from analysis import ablation, slope_screen, vision  # noqa: E402
+from analysis.studies import ablation, slope_screen, vision  # noqa: E402
 from analysis.collect import DEFAULT_OUT, DEFAULT_ROOTS, Run, load_runs  # noqa: E402
 from analysis.grouping import Group, group_runs  # noqa: E402
 from analysis.formatting import fmt_p, seeds_text  # noqa: E402

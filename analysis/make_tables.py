@@ -28,12 +28,12 @@ Sample efficiency (the thesis argues it but never tabulates it), per seed:
   20 s slope, against 40 s), so this is a training-time proxy of the evaluation success rate;
 - simulated hours = timesteps x ``control.action_repeat`` / ``sim.frequency_hz`` (500 Hz) / 3600.
 
-``algorithms.py`` compares algorithms (when a table and method has runs of two or more),
+``studies/algorithms.py`` compares algorithms (when a table and method has runs of two or more),
 ``gaits.py`` tabulates the gait of every evaluated CPG policy (speed, drift, CPG parameters and
 which sit on a bound), ``terrain_gaits.py`` how it differs between platforms and ramps, and ``falls.py`` says where failed slope trials end (``--fall-margin``);
-``vision.py`` sets each blind row (``env.vision=false``) beside its seeing row, trials matched by path;
+``studies/vision.py`` sets each blind row (``env.vision=false``) beside its seeing row, trials matched by path;
 ``training_episodes.py`` buckets each slope run's training episodes by timestep (``--episode-bucket``),
-and ``slope_screen.py`` sets each leave-one-out row of ``experiment=ablation_slope_screen`` between
+and ``studies/slope_screen.py`` sets each leave-one-out row of ``experiment=ablation_slope_screen`` between
 code_env_slope's run and Table 4.7's, cut to the screen's budget, and writes how each run's training
 episodes ended per 250,000 timesteps (``slope_screen_history``); their notes say how.
 """
@@ -52,8 +52,8 @@ if __name__ == "__main__" and not __package__:  # started as a file: rerun as `p
     from as_module import rerun_as_module  # noqa: E402  (this file's folder, analysis/, is sys.path[0])
     rerun_as_module(__file__)
 
-from analysis import (ablation, algorithms, falls, gaits, pairs, robustness, slope_screen,  # noqa: E402
-                      terrain_gaits, training_episodes, vision)
+from analysis import falls, gaits, terrain_gaits, training_episodes  # noqa: E402
+from analysis.studies import ablation, algorithms, pairs, robustness, slope_screen, vision  # noqa: E402
 from analysis.collect import DEFAULT_OUT, DEFAULT_ROOTS, Run, load_runs  # noqa: E402
 from analysis.grouping import Group, group_runs  # noqa: E402
 from analysis.labels import algo_label  # noqa: E402

@@ -33,7 +33,7 @@ if __name__ == "__main__" and not __package__:  # started as a file: rerun as `p
 
 from analysis.collect import DEFAULT_OUT, DEFAULT_ROOTS  # noqa: E402
 from analysis.formatting import fmt_int, markdown_table  # noqa: E402
-from analysis.slope_screen import window_numbers  # noqa: E402
+from analysis.studies.slope_screen import window_numbers  # noqa: E402
 from gaitlab import runs  # noqa: E402
 
 PLAN = Path(__file__).resolve().parent / "planned_runs.yaml"
@@ -114,7 +114,7 @@ def _get(config: dict[str, Any], dotted: str, default: Any = None) -> Any:
 
 def training_window(root: Path, window: int = TRAINING_WINDOW_STEPS) -> Optional[dict[str, float]]:
     """How the run's training episodes that ended in its last ``window`` logged timesteps ended
-    (:func:`analysis.slope_screen.window_numbers`, plus ``to_timesteps``); None without episodes."""
+    (:func:`analysis.studies.slope_screen.window_numbers`, plus ``to_timesteps``); None without episodes."""
     monitor = runs.RunPaths(root).monitor
     episodes = runs.load_monitor(root) if monitor.is_file() and monitor.stat().st_size else None
     if episodes is None or episodes.empty or "timesteps" not in episodes:

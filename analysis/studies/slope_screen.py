@@ -21,7 +21,7 @@ from typing import Any, Optional, Sequence
 
 import pandas as pd
 
-from analysis.ablation import seeds_fisher_p, seeds_rank_p
+from analysis.studies.ablation import seeds_fisher_p, seeds_rank_p
 from analysis.collect import Run
 from analysis.formatting import fmt, fmt_int, fmt_p, markdown_table
 from analysis.grouping import comparable_config, format_value
@@ -29,19 +29,20 @@ from analysis.training_episodes import slope_training_runs
 from gaitlab import runs
 
 SCREEN_EXPERIMENT = "ablation_slope_screen"
-# (experiment_name, variant) of the references: all five switches, and none of them (gaitlab's slope defaults).
-# A seed's own screen row comes first (it was evaluated at the screen's budget); a longer run of the same seed,
-# cut to the budget, stands in where the screen has none (Table 4.7's seed 0, the bundle's seed 0)
-BUNDLE = ((SCREEN_EXPERIMENT, "code_env_slope"), ("ablation_slope", "code_env_slope"))
+# The two references, as the (experiment_name, variant) pairs searched in order for each: all five switches
+# (code_env_slope, "the bundle" in the tables), and none of them (gaitlab's slope defaults). A seed's own screen
+# row comes first (it was evaluated at the screen's budget); a longer run of the same seed, cut to the budget,
+# takes its place where the screen has none (Table 4.7's seed 0, code_env_slope's seed 0)
+ALL_SWITCHES_REFERENCE = ((SCREEN_EXPERIMENT, "code_env_slope"), ("ablation_slope", "code_env_slope"))
 # (the screen's own reference is ablation=gaitlab_env_slope: ablation=default there kept env=slope's Table 4.4
-# PPO values where the bundle has Table 4.6's, so its runs are a row of their own, not this reference;
-# screen_groups also rejects any candidate whose PPO hyperparameters differ from the bundle run's)
-GAITLAB = ((SCREEN_EXPERIMENT, "gaitlab_env_slope"), ("table_4_7", "default"))
+# PPO values where code_env_slope has Table 4.6's, so its runs are a row of their own, not this reference;
+# screen_groups also rejects any candidate whose PPO hyperparameters differ from the all-switches run's)
+DEFAULTS_REFERENCE = ((SCREEN_EXPERIMENT, "gaitlab_env_slope"), ("table_4_7", "default"))
 # screen rows whose variant name alone would mislead
 VARIANT_LABELS = {"default": "default (gaitlab's slope env with Table 4.4's PPO values)"}
-# longer runs that stand in for a screen row on their seed, cut to the budget as the references are:
-# (experiment_name, variant) -> the screen row they are (the blind bundle's seed 0 trained 5e6 steps)
-STAND_INS = {("vision_ablation_code_env", "code_env_slope"): "code_env_slope_blind"}
+# longer runs of other experiments counted as a screen row on their seed, cut to the budget as the references
+# are: (experiment_name, variant) -> the screen row (blind code_env_slope's seed 0 trained 5e6 steps)
+LONGER_RUNS_AS_ROWS = {("vision_ablation_code_env", "code_env_slope"): "code_env_slope_blind"}
 ROLES = {"bundle": "all five switches (code_env_slope)", "gaitlab": "none (gaitlab's slope defaults, Table 4.7)"}
 WINDOW_STEPS = 500_000
 # a seed "escaped" the fall-at-the-start basin when fewer than half of its window's episodes fell
@@ -84,37 +85,37 @@ def _reference(candidates: Sequence[Run], like: Run, which: Sequence[tuple[str, 
 
 
 def row_label(run: Run) -> str:
-    """The screen row a run is: its variant, or the row a longer run stands in for (STAND_INS)."""
+    """The screen row a run is: its variant, or the row a longer run counts as (LONGER_RUNS_AS_ROWS)."""
     variant = str(run.get("variant", "default"))
-    return STAND_INS.get((str(run.get("experiment_name")), variant), VARIANT_LABELS.get(variant, variant))
+    return LONGER_RUNS_AS_ROWS.get((str(run.get("experiment_name")), variant), VARIANT_LABELS.get(variant, variant))
 
 
-def _stand_ins(candidates: Sequence[Run], like: Run, budget: int, present: set[str]) -> list[Run]:
-    """The STAND_INS runs of ``like``'s method, seed and algorithm trained from scratch to at least
+def _longer_runs_as_rows(candidates: Sequence[Run], like: Run, budget: int, present: set[str]) -> list[Run]:
+    """The LONGER_RUNS_AS_ROWS runs of ``like``'s method, seed and algorithm trained from scratch to at least
     ``budget`` steps, one per row the screen lacks on that seed (``present``)."""
     found: dict[str, Run] = {}
     for run in sorted(candidates, key=lambda r: r.name):
         pair = (str(run.get("experiment_name")), str(run.get("variant", "default")))
-        if (pair in STAND_INS and STAND_INS[pair] not in present and STAND_INS[pair] not in found
-                and _stands_for(run, like, budget)):
-            found[STAND_INS[pair]] = run
+        row = LONGER_RUNS_AS_ROWS.get(pair)
+        if row is not None and row not in present and row not in found and _stands_for(run, like, budget):
+            found[row] = run
     return list(found.values())
 
 
 def screen_groups(loaded: Sequence[Run]) -> list[tuple[int, Optional[Run], Optional[Run], list[Run]]]:
     """Per (method, seed, algorithm) of the screen: its budget, the bundle's and gaitlab's
-    reference runs (None when missing) and its other rows (stand-ins included), ordered by row."""
+    reference runs (None when missing) and its other rows (longer runs as rows included), ordered by row."""
     candidates = slope_training_runs(loaded)
     screen = [run for run in candidates if run.get("experiment_name") == SCREEN_EXPERIMENT]
     groups = []
     for key in sorted({(str(run.get("method.name")), run.seed, run.algo) for run in screen}):
         members = [run for run in screen if (str(run.get("method.name")), run.seed, run.algo) == key]
         budget = max(int(run.get("train.total_timesteps")) for run in members)
-        bundle = _reference(candidates, members[0], BUNDLE, budget)
-        gaitlab = _reference(candidates, members[0], GAITLAB, budget, ppo_of=bundle)
+        bundle = _reference(candidates, members[0], ALL_SWITCHES_REFERENCE, budget)
+        gaitlab = _reference(candidates, members[0], DEFAULTS_REFERENCE, budget, ppo_of=bundle)
         references = {run.root for run in (bundle, gaitlab) if run is not None}
         rows = [run for run in members if run.root not in references]
-        rows += _stand_ins(candidates, members[0], budget, {row_label(run) for run in rows})
+        rows += _longer_runs_as_rows(candidates, members[0], budget, {row_label(run) for run in rows})
         rows.sort(key=row_label)
         groups.append((budget, bundle, gaitlab, rows))
     return groups
@@ -205,7 +206,7 @@ def screen_rows(loaded: Sequence[Run], window: int = WINDOW_STEPS) -> list[dict[
             if run is not None:  # a reference trained to the screen's budget was evaluated there too
                 own = run.get("experiment_name") == SCREEN_EXPERIMENT
                 group.append(_row(run, ROLES[role], budget, window, restores, own))
-        for run in members:  # a stand-in was evaluated at its own, longer budget
+        for run in members:  # a longer run counted as a row was evaluated at its own, longer budget
             own = run.get("experiment_name") == SCREEN_EXPERIMENT
             group.append(_row(run, row_label(run), budget, window, restored_keys(run, bundle), own,
                               replayed_steps(run, bundle)))

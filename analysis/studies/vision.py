@@ -30,7 +30,7 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-from analysis.ablation import seeds_rank_p
+from analysis.studies.ablation import seeds_rank_p
 from analysis.collect import Run
 from analysis.grouping import Group, is_ablation, sweep_directory
 from analysis.formatting import fmt, fmt_p, markdown_table, provenance, seeds_text

@@ -21,10 +21,10 @@ import pytest
 import yaml
 from scipy import stats
 
-from analysis import (ablation, algorithms, falls, formatting, gaits, make_figures, make_tables, pairs,
-                      robustness, slope_screen, training_episodes, vision)
+from analysis import falls, formatting, gaits, make_figures, make_tables, training_episodes
 from analysis.collect import Run, load_runs
 from analysis.grouping import group_runs, table_of
+from analysis.studies import ablation, algorithms, pairs, robustness, slope_screen, vision
 from analysis.summary_stats import bootstrap_ci, wilson_ci
 from gaitlab import runs
 
