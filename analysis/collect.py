@@ -100,6 +100,11 @@ class Run:
         name = str(rel) if str(rel) != "." else self.root.name
         return name if self.evaluation is None else f"{name} (eval_{self.evaluation})"
 
+    @property
+    def eval_dir(self) -> Path:
+        """This evaluation's directory: ``eval/`` or ``eval_<policy>/``."""
+        return runs.RunPaths(self.root).eval_dir(self.evaluation)
+
     def trials(self) -> pd.DataFrame:
         """This evaluation's trials.csv."""
         return runs.load_trials(self.root, self.evaluation)

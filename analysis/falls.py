@@ -33,7 +33,6 @@ import pandas as pd
 from analysis.collect import Run
 from analysis.grouping import Group
 from analysis.formatting import markdown_table, provenance, seeds_text
-from gaitlab import runs
 
 FALL_MARGIN_M = 0.5
 FLAT, RAMP = "flat", "ramp"  # trace.csv's terrain values (DESIGN §3)
@@ -157,7 +156,7 @@ def run_places(run: Run, margin_m: float = FALL_MARGIN_M) -> RunPlaces:
     terrain_cfg = run.get("env.terrain")
     if not isinstance(terrain_cfg, dict):
         raise ValueError(f"{run.name}: config.yaml has no env.terrain section; cannot regenerate its slope paths")
-    trace_file = runs.RunPaths(run.root).eval_dir(run.evaluation) / "trace.csv"
+    trace_file = run.eval_dir / "trace.csv"
     trace = run.trace() if trace_file.exists() else None
     traced = traced_trial(trials, trace) if trace is not None else None
     checked = None

@@ -2,7 +2,8 @@
 which CPG parameters sit on bounds").
 
 From the recorded trial of an evaluation (``eval*/trace.csv``: the fastest trial that reached
-the goal, else the longest), after the random start gait has been replaced (``t >= SETTLE_S``):
+the goal, else the longest; where the trace is not committed, the evaluation's
+``gait_summary.csv``, :mod:`analysis.gait_summary`), after the random start gait has been replaced (``t >= SETTLE_S``):
 the mean of each filtered CPG parameter (Eq 3.2's output, what the legs follow), the parameters
 that sit on a bound of the run's CPG ranges (Table 3.5 with its freq and duty ranges; within ``BOUND_FRACTION`` of their range for at least
 ``ON_BOUND_SHARE`` of the steps), the forward speed and the stride length (speed / f). From all
@@ -14,19 +15,18 @@ from __future__ import annotations
 
 import math
 from collections import Counter
-from pathlib import Path
 from typing import Any, Callable, Optional, Sequence
 
 import numpy as np
 import pandas as pd
 
 from analysis.collect import Run
-from analysis.grouping import Group
 from analysis.formatting import fmt, markdown_table
+from analysis.gait_summary import has_gait_data, has_trace, summary_gait
+from analysis.grouping import Group
 from analysis.labels import method_label, uses_cpg
 from gaitlab import cpg
 from gaitlab.config import CPGConfig
-from gaitlab.runs import RunPaths
 
 SETTLE_S = 2.0  # the start gait is random (cpg.init_ranges); by 2 s the policy's gait has taken over
 BOUND_FRACTION = 0.02
@@ -52,20 +52,19 @@ def parameters_on_bounds(steps: pd.DataFrame, low: np.ndarray, high: np.ndarray)
     return found
 
 
-def has_cpg_trace(run: Run) -> bool:
-    """Whether ``run`` is a CPG run whose evaluation kept its recorded trial (trace.csv)."""
-    return uses_cpg(run.get("method.name")) and (RunPaths(run.root).eval_dir(run.evaluation) / "trace.csv").exists()
+def has_trials(run: Run) -> bool:
+    """Whether the evaluation has its trials.csv."""
+    return (run.eval_dir / "trials.csv").exists()
 
 
 def untraced_evaluations(groups: Sequence[Group], env: Optional[str] = None) -> list[str]:
-    """``<run dir> (<policy>)`` of every CPG evaluation in ``groups`` that has its trials but no
-    trace.csv here: .gitignore keeps some traces on the machine that ran the evaluation, so a
-    clone's gait tables leave those rows out (re-evaluating the run writes the trace again).
-    ``env``: only runs of that ``env.name``."""
+    """``<run dir> (<policy>)`` of every CPG evaluation in ``groups`` that has its trials but
+    neither its trace.csv nor its gait_summary.csv: .gitignore keeps some traces on the machine
+    that ran the evaluation, so the gait tables leave those rows out (re-evaluating the run
+    records the gait again). ``env``: only runs of that ``env.name``."""
     return sorted({evaluation_label(run) for group in groups for run in group.runs
                    if uses_cpg(run.get("method.name")) and env in (None, run.get("env.name"))
-                   and (RunPaths(run.root).eval_dir(run.evaluation) / "trials.csv").exists()
-                   and not has_cpg_trace(run)})
+                   and has_trials(run) and not has_gait_data(run)})
 
 
 def untraced_note(untraced: Sequence[str], carried: int = 0, csv_name: str = "gaits.csv") -> str:
@@ -89,42 +88,6 @@ def evaluation_label(run: Run) -> str:
     return f"{run_dir_label(run)} ({run.policy})"
 
 
-def row_label(row: dict[str, Any]) -> str:
-    """:func:`evaluation_label` of a gait-table row."""
-    return f"{row['run_dir']} ({row['policy']})"
-
-
-def previous_rows(csv: Path) -> dict[str, dict[str, Any]]:
-    """The rows of a gait table's previous build (its CSV), by :func:`row_label` ({} when absent)."""
-    if not csv.exists():
-        return {}
-    table = pd.read_csv(csv)
-    if "on_bounds" in table:
-        table["on_bounds"] = table["on_bounds"].fillna("")
-    return {row_label(row): row for row in table.to_dict("records")}
-
-
-def carried_row(run: Run, table: str, label: str, previous: dict[str, dict[str, Any]],
-                check: Callable[[Run, dict[str, Any]], bool]) -> Optional[dict[str, Any]]:
-    """The previous build's row of a CPG evaluation that has its trials but no trace here, when
-    ``check(run, row)`` accepts it (None otherwise); its table and label are the current ones."""
-    if not uses_cpg(run.get("method.name")) or has_cpg_trace(run):
-        return None
-    if not (RunPaths(run.root).eval_dir(run.evaluation) / "trials.csv").exists():
-        return None
-    old = previous.get(evaluation_label(run))
-    if old is None or not check(run, old):
-        return None
-    return {**old, "table": table, "label": label, "carried": True}
-
-
-def same_trials(run: Run, row: dict[str, Any]) -> bool:
-    """Whether the run's trials.csv still has the trial count and success rate ``row`` was built from."""
-    trials = run.trials()
-    return (int(row["trials"]) == len(trials)
-            and math.isclose(float(row["success_rate"]), float(trials["reached_goal"].astype(bool).mean()), abs_tol=1e-6))
-
-
 def cpg_bounds(run: Run) -> tuple[np.ndarray, np.ndarray]:
     """(low, high) of the CPG parameters the run's policy could command (its freq/duty ranges)."""
     defaults = CPGConfig()  # saved configs older than a key get its default, as the runs did
@@ -137,17 +100,40 @@ def run_dir_label(run: Run) -> str:
     return str(run.root.relative_to(run.base)) if run.root.is_relative_to(run.base) else str(run.root)
 
 
-def gait_row(run: Run, table: str, label: str) -> Optional[dict[str, Any]]:
-    """One evaluation's gait, or None for a method without a CPG or an evaluation without a trace."""
-    if not has_cpg_trace(run):
-        return None
-    trace, trials = run.trace(), run.trials()
+def trace_gait(run: Run) -> dict[str, Any]:
+    """The gaits table's columns that come from the evaluation's trace.csv
+    (:data:`analysis.gait_summary.GAIT_COLUMNS`)."""
+    trace = run.trace()
     steps = settled(trace)
     low, high = cpg_bounds(run)
     span_s = float(steps["t_s"].iloc[-1] - steps["t_s"].iloc[0])
     speed = float(steps["x_m"].iloc[-1] - steps["x_m"].iloc[0]) / span_s if span_s > 0 else math.nan
+    gait: dict[str, Any] = {
+        "traced_reached_goal": bool(trace["x_m"].iloc[-1] >= float(run.get("env.goal_m", 10.0)) - 1e-6),
+        "traced_settled_s": round(span_s, 3),
+        "speed_mps": speed,
+    }
+    for name in cpg.PARAM_NAMES:
+        gait[name] = float(steps[name].mean())
+    gait["stride_m"] = speed / gait["f"] if gait["f"] > 0 else math.nan
+    gait["on_bounds"] = " ".join(parameters_on_bounds(steps, low, high))
+    return gait
+
+
+def recorded_gait(run: Run) -> dict[str, Any]:
+    """:func:`trace_gait` from trace.csv, else the same columns from gait_summary.csv;
+    :class:`analysis.gait_summary.MissingGaitData` (naming the run) when it has neither."""
+    return trace_gait(run) if has_trace(run) else summary_gait(run)
+
+
+def gait_row(run: Run, table: str, label: str) -> Optional[dict[str, Any]]:
+    """One evaluation's gait, or None for a method without a CPG;
+    :class:`analysis.gait_summary.MissingGaitData` when the evaluation has no gait recorded."""
+    if not uses_cpg(run.get("method.name")):
+        return None
+    gait, trials = recorded_gait(run), run.trials()
     failed = trials[~trials["reached_goal"].astype(bool)]
-    row: dict[str, Any] = {
+    return {
         "table": table, "label": label, "method": run.get("method.name"), "seed": run.seed,
         "method_label": method_label(str(run.get("method.name")), run.algo),
         "run_dir": run_dir_label(run),
@@ -155,17 +141,8 @@ def gait_row(run: Run, table: str, label: str) -> Optional[dict[str, Any]]:
         "success_rate": float(trials["reached_goal"].astype(bool).mean()),
         "mean_abs_final_y_m": float(trials["final_y_m"].abs().mean()),
         "failed_median_duration_s": float(failed["duration_s"].median()) if len(failed) else math.nan,
-        "traced_reached_goal": bool(trace["x_m"].iloc[-1] >= float(run.get("env.goal_m", 10.0)) - 1e-6),
-        "traced_settled_s": round(span_s, 3),
-        "speed_mps": speed,
+        **gait, "run": run.name, "carried": False,
     }
-    for name in cpg.PARAM_NAMES:
-        row[name] = float(steps[name].mean())
-    row["stride_m"] = speed / row["f"] if row["f"] > 0 else math.nan
-    row["on_bounds"] = " ".join(parameters_on_bounds(steps, low, high))
-    row["run"] = run.name
-    row["carried"] = False
-    return row
 
 
 def carried_mark(row: dict[str, Any]) -> str:
@@ -176,18 +153,21 @@ def carried_mark(row: dict[str, Any]) -> str:
 RowFn = Callable[[Run, str, str], Optional[dict[str, Any]]]
 
 
-def rows_for(groups: Sequence[Group], row_fn: RowFn) -> list[dict[str, Any]]:
-    """``row_fn(run, table, label)`` for every run of ``groups``, the runs it gives no row dropped."""
-    return [row for group in groups for run in group.runs if (row := row_fn(run, group.table, group.label)) is not None]
+def rows_for(groups: Sequence[Group], row_fn: RowFn, unrecorded: Optional[RowFn] = None) -> list[dict[str, Any]]:
+    """``row_fn(run, table, label)`` for every run of ``groups`` with its gait recorded (trace or
+    summary), ``unrecorded`` (if given) for the others; the runs given no row are dropped."""
+    def row(run: Run, table: str, label: str) -> Optional[dict[str, Any]]:
+        if has_gait_data(run):
+            return row_fn(run, table, label)
+        return unrecorded(run, table, label) if unrecorded is not None else None
+    return [found for group in groups for run in group.runs if (found := row(run, group.table, group.label)) is not None]
 
 
-def gait_rows(groups: Sequence[Group], previous: Optional[dict[str, dict[str, Any]]] = None) -> list[dict[str, Any]]:
-    """One row per evaluation of every CPG run in ``groups`` (tables and ablations alike); an
-    evaluation without its trace here keeps its row from ``previous`` (:func:`previous_rows`)
-    while its trials are unchanged (``carried`` true)."""
-    previous = previous or {}
-    return rows_for(groups, lambda run, table, label: gait_row(run, table, label)
-                    or carried_row(run, table, label, previous, same_trials))
+def gait_rows(groups: Sequence[Group], unrecorded: Optional[RowFn] = None) -> list[dict[str, Any]]:
+    """One row per evaluation of every CPG run in ``groups`` (tables and ablations alike) that has
+    its trace or gait summary; ``unrecorded(run, table, label)`` may give a row for the others
+    (:mod:`analysis.carried_gait_rows`)."""
+    return rows_for(groups, gait_row, unrecorded)
 
 
 def gaits_markdown(rows: Sequence[dict[str, Any]], untraced: Sequence[str] = ()) -> str:

@@ -2,7 +2,8 @@
 CPG parameters adapt at ramp transitions); issue 13 asks whether an energy term widens the gap.
 
 From the recorded trial of each evaluated CPG run on a path with ramps (``eval*/trace.csv``
-labels the terrain under the base at every step), after the start gait has settled
+labels the terrain under the base at every step; where the trace is not committed, the
+evaluation's ``gait_summary.csv``, :mod:`analysis.gait_summary`), after the start gait has settled
 (:func:`analysis.gaits.settled`): the mean of each filtered CPG parameter on platforms and on
 ramps, their difference as a share of the parameter's Table 3.5 range, and the forward speed
 on each. Runs whose settled trace spends less than ``MIN_TERRAIN_S`` on either terrain (every
@@ -11,18 +12,18 @@ plain run) give no row.
 
 from __future__ import annotations
 
-from typing import Any, Collection, Optional, Sequence
+from typing import Any, Optional, Sequence
 
 import numpy as np
 import pandas as pd
 
 from analysis.collect import Run
-from analysis.grouping import Group
 from analysis.falls import FLAT, RAMP
 from analysis.formatting import fmt, markdown_table
-from analysis.labels import method_label
-from analysis.gaits import (carried_mark, carried_row, cpg_bounds, evaluation_label, has_cpg_trace, rows_for,
-                            run_dir_label, settled, untraced_note)
+from analysis.gait_summary import has_trace, summary_terrain_gait
+from analysis.gaits import RowFn, carried_mark, cpg_bounds, rows_for, run_dir_label, settled, untraced_note
+from analysis.grouping import Group
+from analysis.labels import method_label, uses_cpg
 from gaitlab import cpg
 
 MIN_TERRAIN_S = 0.5  # a terrain needs this much of the settled trace (a quarter-stride at 2 Hz is 0.125 s)
@@ -60,12 +61,19 @@ def terrain_shift(steps: pd.DataFrame, low: np.ndarray, high: np.ndarray) -> Opt
     return row
 
 
-def terrain_gait_row(run: Run, table: str, label: str) -> Optional[dict[str, Any]]:
-    """One evaluation's flat-versus-ramp gait, or None (no CPG, no trace, or too little of a terrain)."""
-    if not has_cpg_trace(run):
-        return None
+def trace_terrain_gait(run: Run) -> Optional[dict[str, Any]]:
+    """The flat-versus-ramp table's columns that come from the evaluation's trace.csv
+    (:data:`analysis.gait_summary.TERRAIN_COLUMNS`), or None (too little of a terrain)."""
     low, high = cpg_bounds(run)
-    shift = terrain_shift(settled(run.trace()), low, high)
+    return terrain_shift(settled(run.trace()), low, high)
+
+
+def terrain_gait_row(run: Run, table: str, label: str) -> Optional[dict[str, Any]]:
+    """One evaluation's flat-versus-ramp gait, or None (no CPG, or too little of a terrain);
+    :class:`analysis.gait_summary.MissingGaitData` when the evaluation has no gait recorded."""
+    if not uses_cpg(run.get("method.name")):
+        return None
+    shift = trace_terrain_gait(run) if has_trace(run) else summary_terrain_gait(run)
     if shift is None:
         return None
     return {
@@ -78,20 +86,16 @@ def terrain_gait_row(run: Run, table: str, label: str) -> Optional[dict[str, Any
     }
 
 
-def terrain_gait_rows(groups: Sequence[Group], previous: Optional[dict[str, dict[str, Any]]] = None,
-                      carried: Collection[str] = ()) -> list[dict[str, Any]]:
+def terrain_gait_rows(groups: Sequence[Group], unrecorded: Optional[RowFn] = None) -> list[dict[str, Any]]:
     """One row per evaluation of every CPG run in ``groups`` whose recorded trial crosses both
-    terrains; an evaluation without its trace here keeps its row from ``previous``
-    (:func:`analysis.gaits.previous_rows`) when its label is in ``carried`` (the gaits table's
-    carried rows, whose trials were checked)."""
-    previous = previous or {}
-    return rows_for(groups, lambda run, table, label: terrain_gait_row(run, table, label)
-                    or carried_row(run, table, label, previous, lambda run, row: evaluation_label(run) in carried))
+    terrains; ``unrecorded(run, table, label)`` may give a row for the evaluations without their
+    trace or gait summary (:mod:`analysis.carried_gait_rows`)."""
+    return rows_for(groups, terrain_gait_row, unrecorded)
 
 
 def terrain_gaits_markdown(rows: Sequence[dict[str, Any]], untraced: Sequence[str] = ()) -> str:
     """Markdown of the flat-versus-ramp table: each parameter as 'flat → ramp (shift %)'; ``untraced``:
-    evaluations left out for want of their trace (:func:`analysis.gaits.untraced_evaluations`)."""
+    evaluations left out for want of their gait (:func:`analysis.gaits.untraced_evaluations`)."""
     headers = ["Run", "Method", "Policy", "Energy weight", "Flat / ramp [s]", "Speed flat → ramp [m/s]",
                *cpg.PARAM_NAMES, "Largest shift"]
     body = [[carried_mark(r), r["method_label"], f"{r['policy']}, {r['model']}", fmt(r["energy_weight"], 1),

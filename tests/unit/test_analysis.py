@@ -21,7 +21,8 @@ import pytest
 import yaml
 from scipy import stats
 
-from analysis import falls, formatting, gaits, make_figures, make_tables, training_episodes
+from analysis import (falls, formatting, gait_summary, gaits, make_figures, make_tables, terrain_gaits,
+                      training_episodes)
 from analysis.collect import Run, load_runs
 from analysis.grouping import group_runs, table_of
 from analysis.studies import ablation, algorithms, pairs, robustness, slope_screen, vision
@@ -1153,6 +1154,49 @@ def test_gait_tables_carry_a_row_whose_trace_went_while_its_trials_are_unchanged
     gaits_table = (out / "gaits.md").read_text()
     assert "| table_4_3/plain-cpg_mod/seed=0 |" in gaits_table and "| table_4_7/slope-cpg_mod/seed=0" not in gaits_table
     assert "1 evaluation(s), table_4_7 1." in gaits_table and "carried" not in gaits_table
+
+
+def test_gait_tables_read_an_evaluations_gait_summary_where_its_trace_is_not_committed(tmp_path):
+    root = tmp_path / "multirun"
+    slope = _copy_run("table_4_7/slope-cpg_mod/seed=0", root / "table_4_7" / "slope-cpg_mod" / "seed=0")
+    make_tables.main([str(root), "--out", str(tmp_path / "traced"), *FIXTURE_ARGS])
+    traced = pd.read_csv(tmp_path / "traced" / "gaits.csv", keep_default_na=False)
+    [run] = [r for r in load_runs([root]) if r.evaluation is None]
+    assert set(gaits.trace_gait(run)) == set(gait_summary.GAIT_COLUMNS)
+    summary = {**traced.iloc[0][list(gait_summary.GAIT_COLUMNS)].to_dict(),
+               **dict.fromkeys(gait_summary.TERRAIN_COLUMNS)}  # the trial crossed too little of a ramp: empty
+    pd.DataFrame([summary]).to_csv(slope / "eval" / "gait_summary.csv", index=False)
+    (slope / "eval" / "trace.csv").unlink()  # as on a clone: .gitignore kept it on the evaluating machine
+    make_tables.main([str(root), "--out", str(tmp_path / "summary"), *FIXTURE_ARGS])
+    for name in ("gaits.csv", "gaits.md"):  # a fresh output directory: nothing carried from a previous build
+        assert (tmp_path / "summary" / name).read_text() == (tmp_path / "traced" / name).read_text(), name
+    assert not (tmp_path / "summary" / "terrain_gaits.csv").exists()
+
+
+def test_a_gait_summary_with_terrain_columns_gives_the_flat_versus_ramp_row(tmp_path):
+    slope = _copy_run("table_4_7/slope-cpg_mod/seed=0", tmp_path / "table_4_7" / "slope-cpg_mod" / "seed=0")
+    (slope / "eval" / "trace.csv").unlink()
+    terrain = {name: 0.25 for name in gait_summary.TERRAIN_COLUMNS}
+    terrain["largest_shift"] = "A_st"
+    gait = dict.fromkeys(gait_summary.GAIT_COLUMNS, 0.5) | {"traced_reached_goal": False, "on_bounds": ""}
+    pd.DataFrame([gait | terrain]).to_csv(slope / "eval" / "gait_summary.csv", index=False)
+    groups = [g for groups in group_runs(load_runs([tmp_path])).values() for g in groups]
+    [row] = terrain_gaits.terrain_gait_rows(groups)
+    assert {name: row[name] for name in terrain} == terrain and not row["carried"]
+    [gait_row] = gaits.gait_rows(groups)
+    assert gait_row["on_bounds"] == "" and gait_row["traced_reached_goal"] is False and gait_row["f"] == 0.5
+
+
+def test_a_cpg_evaluation_without_trace_or_gait_summary_is_an_error_naming_the_run(tmp_path):
+    slope = _copy_run("table_4_7/slope-cpg_mod/seed=0", tmp_path / "table_4_7" / "slope-cpg_mod" / "seed=0")
+    (slope / "eval" / "trace.csv").unlink()
+    [run] = [r for r in load_runs([tmp_path]) if r.evaluation is None]
+    with pytest.raises(gait_summary.MissingGaitData, match="seed=0 .*neither trace.csv nor gait_summary.csv"):
+        gaits.gait_row(run, "table_4_7", "PPO+CPG+mod")
+    with pytest.raises(gait_summary.MissingGaitData):
+        terrain_gaits.terrain_gait_row(run, "table_4_7", "PPO+CPG+mod")
+    groups = [g for groups in group_runs(load_runs([tmp_path])).values() for g in groups]
+    assert gaits.gait_rows(groups) == [] and gaits.untraced_evaluations(groups) == [gaits.evaluation_label(run)]
 
 
 def test_run_status_matches_a_cell_that_names_an_ablation_row_to_that_row_only(slope_screen_runs, tmp_path):
