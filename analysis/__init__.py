@@ -1,4 +1,4 @@
-"""Thesis tables and figures recomputed from run directories (DESIGN §1, §3).
+"""Thesis tables and figures recomputed from the committed run directories (multirun/).
 
 ``make_tables.py`` and ``make_figures.py`` are the entry points, run as modules
 (``python -m analysis.make_tables``) or as files (:mod:`analysis.as_module`). ``collect.py``

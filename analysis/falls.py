@@ -35,7 +35,7 @@ from analysis.grouping import Group
 from analysis.formatting import markdown_table, provenance, seeds_text
 
 FALL_MARGIN_M = 0.5
-FLAT, RAMP = "flat", "ramp"  # trace.csv's terrain values (DESIGN §3)
+FLAT, RAMP = "flat", "ramp"  # trace.csv's terrain column: gaitlab.sim.terrain's kind of ground under the base
 START_PAD, RAMP_START, RAMP_MIDDLE, RAMP_END = "start pad", "ramp start", "ramp middle", "ramp end"
 PLATFORM = "platform"
 PLACES = (START_PAD, RAMP_START, RAMP_MIDDLE, RAMP_END, PLATFORM)

@@ -41,7 +41,7 @@ from analysis.labels import method_colour, method_label  # noqa: E402
 from analysis.thesis import TABLES, VAE_COMMAND  # noqa: E402
 from analysis.training_logs import reward_curves_over_seeds  # noqa: E402
 from analysis.vae_runs import vae_losses  # noqa: E402
-from gaitlab import cpg  # noqa: E402  (pure numpy, no simulator: allowed in analysis/, DESIGN §1)
+from gaitlab import cpg  # noqa: E402  (pure numpy, no simulator: allowed by pyproject.toml's import contract)
 from gaitlab import runs  # noqa: E402
 from gaitlab.methods import METHOD_NAMES  # noqa: E402
 
@@ -416,7 +416,7 @@ def motor_positions(groups: Sequence[Group], tables: Sequence[str], figure: str,
 
 
 # ------------------------------------------------------------------------------------------
-# Issue 14: training reward per algorithm, against timesteps and against wall-clock
+# Training reward per algorithm (PPO, SAC, TD3), against timesteps and against wall-clock
 
 
 def _own_group(table: str, candidates: Sequence[Group]) -> Group:
@@ -479,7 +479,7 @@ def algorithm_curves(groups: Sequence[Group], path: Path) -> Path:
 
 
 # ------------------------------------------------------------------------------------------
-# Vision against blind (issue 11)
+# Vision against blind: the same policy trained with and without the VAE latent
 
 POLICY_COLORS = {"deterministic": "tab:blue", "expected": "tab:orange", "stochastic": "tab:green"}
 NO_BLIND_RUNS = ("no blind run beside a seeing run of the same config; produce them with: "

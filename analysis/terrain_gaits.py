@@ -1,5 +1,5 @@
-"""Does the gait change with the terrain? Issue 11 asks it of Figure 4.7 (the thesis says the
-CPG parameters adapt at ramp transitions); issue 13 asks whether an energy term widens the gap.
+"""Does the gait change with the terrain? The thesis says of Figure 4.7 that the CPG parameters
+adapt at ramp transitions; the table shows it per run, and whether an energy term widens the gap.
 
 From the recorded trial of each evaluated CPG run on a path with ramps (``eval*/trace.csv``
 labels the terrain under the base at every step; where the trace is not committed, the

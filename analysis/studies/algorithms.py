@@ -1,4 +1,4 @@
-"""Algorithm comparison (issue 14): PPO, SAC and TD3 side by side for each thesis table and method
+"""Algorithm comparison: PPO (the thesis's algorithm), SAC and TD3 side by side for each thesis table and method
 that has runs of two or more of them.
 
 One row per evaluation group of Tables 4.3 / 4.5 / 4.7 (a table, method, algorithm, config and
@@ -151,7 +151,7 @@ def algorithms_markdown(rows: Sequence[dict[str, Any]]) -> str:
 
 
 # ------------------------------------------------------------------------------------------
-# The issue's question: which algorithm reaches PPO's success rate in the fewest steps and seconds
+# The comparison's question: which algorithm reaches PPO's success rate in the fewest steps and seconds
 
 
 def _best(rows: Sequence[dict[str, Any]]) -> dict[str, Any]:

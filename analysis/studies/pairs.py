@@ -1,5 +1,6 @@
-"""Paired comparison (issue 13): each run of an issue-13 training preset beside the thesis-table
-run of the same method and seed, which has the same config without the studied term.
+"""Paired comparison: each run of a training preset that adds one term (an energy penalty, or
+sensor noise and randomisation) beside the thesis-table run of the same method and seed, which
+has the same config without that term.
 
 ``experiment=energy_plain`` and ``robust_plain`` train Table 4.3's PPO+CPG+mod setup at seeds 3
 and 4, ``robust_slope`` and ``energy_slope`` Table 4.7's at seed 0; whether a run learns at all depends on the seed
@@ -16,7 +17,7 @@ from analysis.formatting import fmt, markdown_table
 from analysis.labels import method_label
 from analysis.summary_stats import median_cost_of_transport
 
-# issue-13 preset -> the thesis-table experiment its runs are paired with
+# preset adding one term -> the thesis-table experiment its runs are paired with
 PAIRED_WITH = {"energy_plain": "table_4_3", "robust_plain": "table_4_3", "robust_slope": "table_4_7",
                "energy_slope": "table_4_7"}
 
@@ -45,7 +46,7 @@ def _key(run: Run) -> tuple:
 
 
 def paired_rows(loaded: Sequence[Run]) -> list[dict[str, Any]]:
-    """One row per issue-13 run and evaluation policy that has a partner evaluation (same env,
+    """One row per run of a :data:`PAIRED_WITH` preset and evaluation policy that has a partner evaluation (same env,
     method, algorithm, seed, policy and model) in the paired thesis-table experiment."""
     partners: dict[tuple, Run] = {}
     for run in loaded:

@@ -1,4 +1,4 @@
-"""Robustness table (issue 13): success and final pose of each method and training setting under
+"""Robustness table: success and final pose of each method and training setting under
 the perturbations of its robustness evaluations (``task=evaluate eval.tag=<name> eval.noise.* ...``,
 kept in ``<run>/robustness/<tag>/``), beside its nominal evaluation, pooled over seeds and, since
 whether a run learns at all depends on its seed (RESULTS §2), seed by seed too.

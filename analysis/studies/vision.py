@@ -1,4 +1,4 @@
-"""Vision against blind (issue 11): does seeing the path through the VAE latent buy distance or
+"""Vision against blind: does seeing the path through the VAE latent buy distance or
 success over the same policy trained blind?
 
 A *blind* group (every run ``env.vision`` false) is set beside the *seeing* group of the same

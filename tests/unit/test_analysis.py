@@ -404,7 +404,7 @@ def test_runs_that_walked_other_paths_are_not_compared_seed_by_seed(tmp_path, ca
 
 
 # ------------------------------------------------------------------------------------------
-# Several algorithms (issue 14)
+# Several algorithms (PPO, SAC, TD3)
 
 
 def _write(path: Path, text: str) -> None:
@@ -741,7 +741,7 @@ def test_seed_level_fisher_p_matches_the_hypergeometric_tail():
 
 
 # ------------------------------------------------------------------------------------------
-# Table 3.2 with the latent probe (issue 11)
+# Table 3.2 with the latent probe (what the VAE's latent says about the path ahead)
 
 
 def _probe_file(run: Path, accuracy: float, majority: float, pose_r2: tuple[float, float] | None = None) -> None:
