@@ -18,7 +18,7 @@ This index is the package's public surface: import from ``gaitlab.config``.
 from gaitlab.config.checks import EXECUTION_ONLY, ConfigError, execution_only
 from gaitlab.config.choices import (
     ACTION_MAPPINGS, ACTIVATIONS, ALGOS, ENV_NAMES, EVAL_LATENTS, EVAL_MODELS, EVAL_NORMALIZERS, EVAL_POLICIES,
-    EVAL_RESIDUALS, PENALTIES, RESIDUAL_MAPPINGS, START_POSES, TASKS, VAE_ACTIVATIONS, VEC_ENVS, VIDEO_FORMATS,
+    EVAL_RESIDUALS, LR_SCHEDULES, PENALTIES, PPO_DISTRIBUTIONS, RESIDUAL_MAPPINGS, START_POSES, TASKS, VAE_ACTIVATIONS, VEC_ENVS, VIDEO_FORMATS,
 )
 from gaitlab.config.env import (
     CameraConfig, EnvConfig, NoiseConfig, PushConfig, RandomizeConfig, RewardConfig, TerrainConfig,
@@ -39,7 +39,7 @@ from gaitlab.methods import METHOD_NAMES, METHODS
 __all__ = [
     "ACTION_MAPPINGS", "ACTIVATIONS", "ALGOS", "CODE_INIT_RANGES", "CONF_DIR", "ENV_NAMES", "EVAL_LATENTS",
     "EVAL_MODELS", "EVAL_NORMALIZERS", "EVAL_POLICIES", "EVAL_RESIDUALS", "EXECUTION_ONLY", "EXECUTION_ONLY_KEYS",
-    "LEGACY_VALUES", "METHODS", "METHOD_NAMES", "PENALTIES", "RESIDUAL_MAPPINGS", "START_POSES", "TASKS",
+    "LEGACY_VALUES", "LR_SCHEDULES", "METHODS", "PPO_DISTRIBUTIONS", "METHOD_NAMES", "PENALTIES", "RESIDUAL_MAPPINGS", "START_POSES", "TASKS",
     "VAE_ACTIVATIONS", "VEC_ENVS", "VIDEO_FORMATS",
     "AlgoConfig", "BenchConfig", "CPGConfig", "CPGParamsConfig", "CameraConfig", "CollectConfig", "Config",
     "ConfigError", "ControlConfig", "EnvConfig", "EvalConfig", "ForkConfig", "MethodConfig", "NoiseConfig",

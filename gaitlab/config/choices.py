@@ -50,3 +50,5 @@ VIDEO_FORMATS = ("mp4", "gif")
 
 
 VAE_ACTIVATIONS = ("tanh", "sigmoid")
+PPO_DISTRIBUTIONS = ("gaussian", "gsde", "squashed_gsde")
+LR_SCHEDULES = ("constant", "linear")

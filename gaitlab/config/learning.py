@@ -7,14 +7,14 @@ from dataclasses import dataclass, field
 from typing import Optional
 
 from gaitlab.config.checks import execution_only, require
-from gaitlab.config.choices import ACTIVATIONS, ALGOS, VEC_ENVS
+from gaitlab.config.choices import ACTIVATIONS, ALGOS, LR_SCHEDULES, PPO_DISTRIBUTIONS, VEC_ENVS
 
 
 @dataclass
 class PPOConfig:
     """PPO hyperparameters of Tables 4.2 / 4.4 / 4.6 (the tables' ``gamma`` is ``cpg.gamma``).
 
-    ``n_steps`` is the rollout size per update summed over all envs (DESIGN §4.13); keys the
+    ``n_steps`` is the rollout size per update summed over all envs (Table 4.2's n_steps is the whole rollout); keys the
     tables do not give keep stable-baselines3's defaults.
     """
 
@@ -39,9 +39,24 @@ class PPOConfig:
     # exp(log_std_init). null: as SB3 and the thesis's code start them (mean 0, std 1; under the
     # code's residual mapping that is -0.1 rad on every motor at the mean).
     residual_std_init: Optional[float] = None
+    # Beyond the thesis: the policy's action distribution (gaitlab.learn.distributions). gaussian:
+    # SB3's diagonal Gaussian, clipped to the Box (the thesis's; its mean need not be an action it
+    # plays); gsde: generalised state-dependent exploration (Raffin et al. 2022); squashed_gsde:
+    # gSDE through tanh, so every sampled and the deterministic action lie inside the Box.
+    distribution: str = "gaussian"
+    sde_sample_freq: int = -1  # gSDE: steps between exploration-matrix draws (-1: once per rollout)
+    lr_schedule: str = "constant"  # constant | linear (to 0 at the end of the budget)
+    target_kl: Optional[float] = None  # stop an update's epochs early past this KL (SB3); null: never
 
     def __post_init__(self) -> None:
         require(self.n_steps > 0, "ppo.n_steps", f"must be positive, got {self.n_steps}")
+        require(self.distribution in PPO_DISTRIBUTIONS, "ppo.distribution",
+                f"unknown distribution {self.distribution!r}; choose one of {PPO_DISTRIBUTIONS}")
+        require(self.residual_std_init is None or self.distribution == "gaussian", "ppo.residual_std_init",
+                f"starts the Gaussian's per-entry std; with ppo.distribution={self.distribution} set it to null")
+        require(self.lr_schedule in LR_SCHEDULES, "ppo.lr_schedule",
+                f"unknown schedule {self.lr_schedule!r}; choose one of {LR_SCHEDULES}")
+        require(self.target_kl is None or self.target_kl > 0, "ppo.target_kl", "must be positive or null (no early stop)")
         require(self.residual_std_init is None or self.residual_std_init > 0, "ppo.residual_std_init",
                  "must be positive or null (SB3's start)")
         require(self.batch_size > 1, "ppo.batch_size", f"must be > 1, got {self.batch_size}")

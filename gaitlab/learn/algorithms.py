@@ -17,6 +17,7 @@ from stable_baselines3.common.vec_env import VecNormalize
 
 from gaitlab.config import Config
 from gaitlab.envs.actions import zero_residual_action
+from gaitlab.learn.distributions import learning_rate, ppo_distribution_kwargs
 from gaitlab.methods import METHODS
 
 Model = Union[PPO, SAC, TD3]
@@ -34,8 +35,6 @@ def discount(cfg: Config) -> float:
     return cfg.algo.gamma if cfg.algo.off_policy else cfg.ppo.gamma
 
 
-
-
 def start_residuals_at_zero(model: PPO, entries: slice, zero_residual_action: np.ndarray, std: float) -> None:
     """A fresh cpg_mod policy whose residual entries have mean ``zero_residual_action`` (the
     action head's bias; its weights are SB3's small orthogonal init, so the mean starts there
@@ -48,12 +47,15 @@ def start_residuals_at_zero(model: PPO, entries: slice, zero_residual_action: np
 def build_ppo(cfg: Config, venv: VecNormalize) -> PPO:
     """PPO with the table's hyperparameters (rollout n_steps split over the envs)."""
     ppo = cfg.ppo
+    distribution, policy = ppo_distribution_kwargs(ppo)
     model = PPO(
         "MlpPolicy",
         venv,
         n_steps=ppo.n_steps // cfg.train.n_envs,
         batch_size=ppo.batch_size,
-        learning_rate=ppo.learning_rate,
+        learning_rate=learning_rate(ppo),
+        target_kl=ppo.target_kl,
+        **distribution,
         n_epochs=ppo.n_epochs,
         gamma=ppo.gamma,
         gae_lambda=ppo.gae_lambda,
@@ -65,6 +67,7 @@ def build_ppo(cfg: Config, venv: VecNormalize) -> PPO:
             "activation_fn": ACTIVATION_FNS[ppo.activation_fn],
             "net_arch": {"pi": list(ppo.actor_arch), "vf": list(ppo.critic_arch)},
             "log_std_init": ppo.log_std_init,
+            **policy,
         },
         seed=cfg.seed,
         device="cpu",

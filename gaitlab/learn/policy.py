@@ -92,6 +92,10 @@ def action_fn(model: Model, policy: str) -> ActionFn:
     if policy in ("deterministic", "stochastic"):
         deterministic = policy == "deterministic"
         return lambda obs: model.predict(obs, deterministic=deterministic)[0]
+    if getattr(model.policy, "squash_output", False):
+        raise ConfigError("eval.policy: expected is E[clip(a)] of a clipped Gaussian; this policy squashes its "
+                          "actions into the Box (ppo.distribution=squashed_gsde), so its deterministic action is "
+                          "one it plays: evaluate deterministic or stochastic")
     low, high = model.action_space.low.astype(np.float64), model.action_space.high.astype(np.float64)
 
     def expected(obs: np.ndarray) -> np.ndarray:
