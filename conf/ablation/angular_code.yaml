@@ -5,4 +5,4 @@
 variant: angular_code
 env:
   reward:
-    angular_weights: [1.0, 0.0, 1.0]
+    angular_axes: [1.0, 0.0, 1.0]

@@ -4,4 +4,4 @@
 variant: angular_text
 env:
   reward:
-    angular_weights: [1.0, 1.0, 0.0]
+    angular_axes: [1.0, 1.0, 0.0]

@@ -10,6 +10,6 @@ cpg:
 env:
   clip_observations: true
   reward:
-    angular_weights: [1.0, 1.0, 0.0]
+    angular_axes: [1.0, 1.0, 0.0]
 train:
   n_envs: 32

@@ -11,7 +11,9 @@ vision: false
 terrain:
   lateral_friction: null
 reward:
-  progress_weight: 10.0
-  angular_weights: [1.0, 0.0, 1.0]   # |roll rate| + |yaw rate|: the thesis code's (the text says roll + pitch); RESULTS.md §1
+  terms:                           # term -> weight (gaitlab.envs.rewards); terms not named keep the schema's (extensions: 0)
+    progress: 10.0                 # 10 x forward velocity (Eq 3.3)
+    angular: 1.0                   # -(angular_axes . |roll, pitch, yaw rates|)
+  angular_axes: [1.0, 0.0, 1.0]    # |roll rate| + |yaw rate|: the thesis code's (the text says roll + pitch); RESULTS.md §1
   falling_pitch_rate_radps: 2.0
   penalty: time

@@ -4,7 +4,7 @@
 # the thesis's question (§5.2) whether an energy-aware reward makes the gait differ more between
 # platforms and ramps: analysis/out/terrain_gaits.md beside Table 4.7's PPO+CPG+mod seed 0.
 #   python -m gaitlab --multirun experiment=energy_slope
-# energy_weight = 5 per joule, as on plain (that preset derives it); climbing costs more work per
+# terms.energy = 5 per joule, as on plain (that preset derives it); climbing costs more work per
 # metre than walking on the flat, so the term weighs more here on the ramps, as intended.
 defaults:
   - /vec: one
@@ -15,7 +15,8 @@ defaults:
 experiment_name: energy_slope
 env:
   reward:
-    energy_weight: 5.0
+    terms:
+      energy: 5.0
 train:
   total_timesteps: 5000000
 hydra:

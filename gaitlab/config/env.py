@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Optional
+from typing import Any, Optional
 
 from gaitlab.config.checks import check_optional_range, check_range, require
 from gaitlab.config.choices import ENV_NAMES, PENALTIES, START_POSES
@@ -43,22 +43,65 @@ class TerrainConfig:
         require(self.thickness_m > 0, "env.terrain.thickness_m", "must be positive")
 
 
+# The reward's running terms (gaitlab.envs.rewards has one function per name) and their default
+# weights: Eq 3.3's progress and angular terms, extensions at 0 (off). A term's function returns
+# its unweighted value, a penalty's <= 0, so every weight is >= 0; 0 leaves the term out.
+REWARD_TERM_WEIGHTS: dict[str, float] = {
+    "progress": 10.0,  # forward velocity (m/s), 0 while falling, capped at v_max_mps
+    "angular": 1.0,  # -(angular_axes . |roll, pitch, yaw rates|) (rad/s)
+    "energy": 0.0,  # -(mechanical work this step) (J): sum |tau * omega| dt over the 8 motors (thesis §5.2)
+}
+ANGULAR_AXES = [1.0, 0.0, 1.0]  # |roll rate| + |yaw rate|: the thesis code's (Eq 3.3 as written: [1, 1, 0])
+# Spellings of the weights before env.reward.terms (old runs' configs, old command lines); each
+# old key -> the keys it sets. angular_weights [r, p, y] is the angular term at weight 1, axes [r, p, y].
+OLD_REWARD_KEYS: dict[str, str] = {
+    "progress_weight": "env.reward.terms.progress",
+    "angular_weights": "env.reward.terms.angular and env.reward.angular_axes",
+    "energy_weight": "env.reward.terms.energy",
+}
+
+
+def reward_keys_of_old(old: dict[str, Any]) -> dict[str, Any]:
+    """``terms`` (partial) and ``angular_axes`` meaning what the old keys set in ``old`` meant."""
+    terms: dict[str, float] = {}
+    new: dict[str, Any] = {}
+    if old.get("progress_weight") is not None:
+        terms["progress"] = float(old["progress_weight"])
+    if old.get("angular_weights") is not None:
+        terms["angular"] = 1.0
+        new["angular_axes"] = [float(w) for w in old["angular_weights"]]
+    if old.get("energy_weight") is not None:
+        terms["energy"] = float(old["energy_weight"])
+    return {"terms": terms, **new} if terms else new
+
+
 @dataclass
 class RewardConfig:
-    """Eq 3.3 / Eq 4.1 terms (DESIGN §4.2, §4.3, §4.5)."""
+    """Eq 3.3 / Eq 4.1: running terms by weight (``terms``), their parameters, the fall penalty.
 
-    progress_weight: float = 10.0
-    angular_weights: list[float] = field(default_factory=lambda: [1.0, 0.0, 1.0])  # the code's roll + yaw
+    ``progress_weight``, ``angular_weights`` and ``energy_weight`` are the old spellings: given
+    (not null) they set their terms, unless those were set too (then a ConfigError); after
+    validation they mirror the terms, so code and saved configs that read them stay right.
+    """
+
+    # term -> weight; the names are REWARD_TERM_WEIGHTS', and a term not named keeps its default
+    terms: dict[str, float] = field(default_factory=lambda: dict(REWARD_TERM_WEIGHTS))
+    angular_axes: list[float] = field(default_factory=lambda: list(ANGULAR_AXES))  # angular: [roll, pitch, yaw]
     falling_pitch_rate_radps: float = 2.0
     penalty: str = "time"
     penalty_scale: float = 1000.0
-    # Extensions (thesis §5.2), off by default: a cost per joule of mechanical work
-    # (sum |tau * omega| dt over the 8 motors) and a cap on the velocity the progress term pays.
-    energy_weight: float = 0.0
-    v_max_mps: Optional[float] = None
+    v_max_mps: Optional[float] = None  # an extension (thesis §5.2): the velocity the progress term pays at most
+    # the old spellings (null: not given)
+    progress_weight: Optional[float] = None
+    angular_weights: Optional[list[float]] = None
+    energy_weight: Optional[float] = None
 
     def __post_init__(self) -> None:
-        require(len(self.angular_weights) == 3, "env.reward.angular_weights", "expected [roll, pitch, yaw] weights")
+        self._check_terms()
+        require(len(self.angular_axes) == 3 and min(self.angular_axes) >= 0, "env.reward.angular_axes",
+                 "expected [roll, pitch, yaw] factors >= 0")
+        self.angular_axes = [float(a) for a in self.angular_axes]
+        self._adopt_old_keys()
         require(
             self.penalty in PENALTIES,
             "env.reward.penalty",
@@ -66,9 +109,61 @@ class RewardConfig:
         )
         require(self.falling_pitch_rate_radps > 0, "env.reward.falling_pitch_rate_radps", "must be positive")
         require(self.penalty_scale >= 0, "env.reward.penalty_scale", "must be >= 0")
-        require(self.energy_weight >= 0, "env.reward.energy_weight", "must be >= 0 (0: no energy term)")
         if self.v_max_mps is not None:
             require(self.v_max_mps > 0, "env.reward.v_max_mps", "must be positive or null (no cap)")
+
+    def _check_terms(self) -> None:
+        """Known names, weights >= 0; terms left out keep their default weights."""
+        for name, weight in self.terms.items():
+            require(name in REWARD_TERM_WEIGHTS, f"env.reward.terms.{name}",
+                     f"unknown reward term; known terms: {', '.join(REWARD_TERM_WEIGHTS)}")
+            require(math.isfinite(weight) and weight >= 0, f"env.reward.terms.{name}",
+                     f"must be >= 0, got {weight} (a term's value carries its sign; 0 leaves it out)")
+        self.terms = {name: float(w) for name, w in {**REWARD_TERM_WEIGHTS, **self.terms}.items()}
+
+    def old_keys(self) -> dict[str, Any]:
+        """The old spellings' values that mean what ``terms`` and ``angular_axes`` mean."""
+        return {
+            "progress_weight": self.terms["progress"],
+            "angular_weights": [self.terms["angular"] * a for a in self.angular_axes],
+            "energy_weight": self.terms["energy"],
+        }
+
+    def _adopt_old_keys(self) -> None:
+        """Old spellings set their terms (when these hold their defaults); then they mirror them."""
+        meant = self.old_keys()
+        changed = {key: getattr(self, key) for key in OLD_REWARD_KEYS
+                   if getattr(self, key) is not None and _plain(getattr(self, key)) != meant[key]}
+        for key, value in changed.items():
+            require(self._at_defaults(key), f"env.reward.{key}",
+                     f"the old spelling of {OLD_REWARD_KEYS[key]} says {_plain(value)}, but that was set too "
+                     f"(to mean {meant[key]}); set only {OLD_REWARD_KEYS[key]}")
+        new = reward_keys_of_old(changed)
+        self.terms = {**self.terms, **new.get("terms", {})}
+        self.angular_axes = new.get("angular_axes", self.angular_axes)
+        for key, value in self.old_keys().items():
+            setattr(self, key, value)
+
+    def _at_defaults(self, old_key: str) -> bool:
+        """Whether the keys ``old_key`` sets hold their defaults (nothing but the schema set them)."""
+        if old_key == "angular_weights":
+            return self.terms["angular"] == REWARD_TERM_WEIGHTS["angular"] and self.angular_axes == ANGULAR_AXES
+        term = old_key.removesuffix("_weight")
+        return self.terms[term] == REWARD_TERM_WEIGHTS[term]
+
+
+def schema_reward() -> RewardConfig:
+    """The reward section's defaults with the old spellings null, as the schema holds them: a
+    null old key is one nobody gave, so only a config or command line that sets one counts."""
+    reward = RewardConfig()
+    for key in OLD_REWARD_KEYS:
+        setattr(reward, key, None)
+    return reward
+
+
+def _plain(value: Any) -> Any:
+    """A list of floats for a list or tuple, else the value."""
+    return [float(v) for v in value] if isinstance(value, (list, tuple)) else value
 
 
 @dataclass
@@ -224,7 +319,7 @@ class EnvConfig:
     latent_dim: int = 16
     latent_every_steps: int = 50
     terrain: TerrainConfig = field(default_factory=TerrainConfig)
-    reward: RewardConfig = field(default_factory=RewardConfig)
+    reward: RewardConfig = field(default_factory=schema_reward)
     camera: CameraConfig = field(default_factory=CameraConfig)  # vision: the head camera of Table 3.1's images
     noise: NoiseConfig = field(default_factory=NoiseConfig)
     randomize: RandomizeConfig = field(default_factory=RandomizeConfig)

@@ -6,6 +6,7 @@ from typing import Any
 
 from omegaconf import OmegaConf
 
+from gaitlab.config.env import reward_keys_of_old
 from gaitlab.config.schema import Config
 
 
@@ -19,11 +20,23 @@ LEGACY_VALUES: dict[str, Any] = {
 }
 
 
+def with_reward_terms(saved: dict[str, Any]) -> dict[str, Any]:
+    """``saved`` with ``env.reward``'s weights as ``terms`` / ``angular_axes`` when it predates
+    them (it spelt them progress_weight, angular_weights, energy_weight; those stay, equal in
+    meaning). A config that has ``terms`` is returned as it is."""
+    env = saved.get("env")
+    reward = env.get("reward") if isinstance(env, dict) else None
+    if not isinstance(reward, dict) or "terms" in reward:
+        return saved
+    return {**saved, "env": {**env, "reward": {**reward, **reward_keys_of_old(reward)}}}
+
+
 def complete_saved_config(saved: dict[str, Any]) -> dict[str, Any]:
-    """A run's saved config with every key the current schema has: :data:`LEGACY_VALUES` for
-    keys that predate it, the schema defaults (which keep the old behaviour) for the rest."""
+    """A run's saved config with every key the current schema has: the reward's weights as terms
+    (:func:`with_reward_terms`), :data:`LEGACY_VALUES` for keys that predate it, the schema
+    defaults (which keep the old behaviour) for the rest."""
     saved = OmegaConf.to_container(OmegaConf.create(saved), resolve=False) if not isinstance(saved, dict) else saved
-    patched = {**saved}
+    patched = with_reward_terms(saved)
     for dotted, value in LEGACY_VALUES.items():
         node = patched
         parts = dotted.split(".")

@@ -20,7 +20,7 @@ from gaitlab import cpg
 from gaitlab.config import Config, ConfigError
 from gaitlab.envs.actions import cpg_param_bounds, make_action_model
 from gaitlab.envs.noise import ActuationDelay, MotorTargetNoise, SensorNoise, draw_randomization
-from gaitlab.envs.rewards import step_reward
+from gaitlab.envs.rewards import PENALTY, StepContext, active_terms, is_falling, step_reward
 from gaitlab.sim import disturbances, terrain, world
 from gaitlab.sim.robot import CODE_START_HEIGHT_M, CODE_START_POSE_RAD, MOTOR_NAMES, SPAWN_HEIGHT_M, Laikago, RobotState
 
@@ -107,9 +107,11 @@ class LocomotionEnv(gym.Env):
         self._motor_targets = np.zeros(8)
         self._step = 0
         self._x_prev = 0.0
-        self._episode_terms = [0.0, 0.0, 0.0]
+        self._reward_parts = (*active_terms(env_cfg.reward), PENALTY)  # the names info["reward_terms"] holds
+        self._episode_terms = dict.fromkeys(self._reward_parts, 0.0)
+        self._previous_action: Optional[np.ndarray] = None
         self._energy_j = 0.0
-        self._track_energy = evaluation or env_cfg.reward.energy_weight > 0
+        self._track_energy = evaluation  # the cost of transport's count
         # Extensions (off by default; then nothing below draws a random number)
         self._noise = (SensorNoise(env_cfg.noise, self.dt_s * self.action_repeat) if env_cfg.noise.sensor_active
                        else None)
@@ -150,7 +152,8 @@ class LocomotionEnv(gym.Env):
         self.robot.reset((0.0, 0.0, spawn_height_m + terrain.height_at(self.segments, 0.0)), self._motor_targets)
         self._apply_episode_physics()
         self._step = 0
-        self._episode_terms = [0.0, 0.0, 0.0]
+        self._episode_terms = dict.fromkeys(self._reward_parts, 0.0)
+        self._previous_action = None
         self._energy_j = 0.0
         state = self.robot.read()
         self._x_prev = float(state.position_m[0])
@@ -163,9 +166,10 @@ class LocomotionEnv(gym.Env):
     def step(self, action: np.ndarray):
         """Hold ``action`` for ``control.action_repeat`` physics steps (1: the thesis's 500 Hz);
         rewards and reward terms are summed over them."""
-        action = np.asarray(action, dtype=np.float64)
+        action = np.array(action, dtype=np.float64)  # a copy: the next step's previous action
         env_cfg = self.cfg.env
-        reward = progress = angular = penalty = energy = 0.0
+        reward, parts = 0.0, dict.fromkeys(self._reward_parts, 0.0)
+        previous_action = self._previous_action
         for _ in range(self.action_repeat):
             self._motor_targets[:] = self.actions.targets(action)
             if self._motor_noise is not None:
@@ -177,10 +181,8 @@ class LocomotionEnv(gym.Env):
             self._step += 1
             state = self.robot.read()
             x, y = float(state.position_m[0]), float(state.position_m[1])
-            power_w = 0.0
-            if self._track_energy:  # evaluation (cost of transport) or the energy reward term only
-                power_w = float(np.abs(state.motor_torques_nm * state.motor_velocities_radps).sum())
-                self._energy_j += power_w * self.dt_s
+            if self._track_energy:
+                self._energy_j += float(np.abs(state.motor_torques_nm * state.motor_velocities_radps).sum()) * self.dt_s
 
             sim_error = not state.finite or state.speed_mps > env_cfg.max_base_speed_mps
             reached_goal = not sim_error and x >= env_cfg.goal_m
@@ -194,24 +196,20 @@ class LocomotionEnv(gym.Env):
             if truncated and self.time_limit_terminal:
                 terminated, truncated = True, False
 
-            terms = step_reward(
+            step_total, step_parts = step_reward(
                 env_cfg.reward,
-                dx_m=x - self._x_prev if not sim_error else 0.0,
-                dt_s=self.dt_s,
-                body_rate_radps=self._rates(state) if not sim_error else (0.0, 0.0, 0.0),
+                self._step_context(state, x, action, previous_action),  # on a sim error: not read (done)
                 done=terminated or truncated,
                 reached_goal=reached_goal,
                 t_s=self._step * self.dt_s,
                 t_max_s=self.time_limit_s,
                 x_m=x if not sim_error else self._x_prev,
                 goal_m=env_cfg.goal_m,
-                power_w=power_w if not sim_error else 0.0,
             )
-            reward += terms[0]
-            progress += terms[1]
-            angular += terms[2]
-            penalty += terms[3]
-            energy += terms[4]
+            reward += step_total
+            for name, value in step_parts.items():
+                parts[name] += value
+            previous_action = action
             if sim_error:
                 break
             self._x_prev = x
@@ -219,16 +217,13 @@ class LocomotionEnv(gym.Env):
                 self._refresh_latent(state)
             if terminated or truncated:
                 break
+        self._previous_action = action
         info = self._info(state, fell=fell, reached_goal=reached_goal, sim_error=sim_error)
-        info["reward_terms"] = {"progress": progress, "angular": angular, "penalty": penalty, "energy": energy}
-        terms = self._episode_terms
-        terms[0] += progress
-        terms[1] += angular
-        terms[2] += penalty
-        if terminated or truncated:  # what the episode paid for, per term (logged by training)
-            info["episode_reward_terms"] = {"progress": terms[0], "angular": terms[1], "penalty": terms[2]}
-            if env_cfg.reward.energy_weight:
-                info["episode_reward_terms"]["energy"] = -env_cfg.reward.energy_weight * self._energy_j
+        info["reward_terms"] = parts  # this step's reward by part: each active term (weighted), the penalty
+        for name, value in parts.items():
+            self._episode_terms[name] += value
+        if terminated or truncated:  # what the episode paid for, per part (logged by training)
+            info["episode_reward_terms"] = dict(self._episode_terms)
             if self.episode_physics:
                 info["episode_physics"] = dict(self.episode_physics)
         info["off_path"] = off_path
@@ -271,6 +266,21 @@ class LocomotionEnv(gym.Env):
         if self.latent_source is not None:
             self._latent[:] = self.latent_source(self.client, state)
 
+    def _step_context(self, state: RobotState, x_m: float, action: np.ndarray,
+                      previous_action: Optional[np.ndarray]) -> StepContext:
+        """What the reward's running terms read of this physics step."""
+        rates = self._rates(state)
+        return StepContext(
+            dx_m=x_m - self._x_prev,
+            dt_s=self.dt_s,
+            body_rate_radps=rates,
+            falling=is_falling(rates[1], self.cfg.env.reward.falling_pitch_rate_radps),
+            motor_torques_nm=state.motor_torques_nm,
+            motor_velocities_radps=state.motor_velocities_radps,
+            action=action,
+            previous_action=previous_action,
+        )
+
     def _rates(self, state: RobotState) -> np.ndarray:
         """Roll, pitch, yaw rates in ``env.angular_rate_frame``."""
         return state.world_rate_radps if self._world_rates else state.body_rate_radps
@@ -308,7 +318,7 @@ class LocomotionEnv(gym.Env):
             "cpg_phase_rad": self.actions.cpg.phase_rad if self.uses_cpg else None,
             "motor_targets": self._motor_targets.copy(),
             "motor_angles": state.motor_angles_rad.copy(),
-            "energy_j": self._energy_j,  # counted in evaluation envs or with an energy term, else 0
+            "energy_j": self._energy_j,  # counted in evaluation envs (the cost of transport), else 0
         }
 
 

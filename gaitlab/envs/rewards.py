@@ -1,13 +1,64 @@
-"""Reward terms of Eq 3.3 and its variant Eq 4.1 (DESIGN §4.2, §4.3, §4.5).
+"""The reward of Eq 3.3 and its variant Eq 4.1: a registry of running terms plus the fall penalty.
 
-Each term is a small function of plain numbers so tests can check it on hand-built states.
+A running term is a function of one physics step's :class:`StepContext` and the reward config,
+registered with ``@reward_term("name")``; it returns the term's *unweighted* value (a
+penalty's is <= 0). ``env.reward.terms`` weighs each term (0 leaves it out) and
+:func:`weighted_terms` is the one loop that applies the weights. The final step of an episode
+pays no running term: only :func:`termination_penalty` when it ends short of the goal.
+
+Adding a term: one function here and its default weight in ``REWARD_TERM_WEIGHTS``
+(gaitlab/config/env.py), which also makes it a known name of ``env.reward.terms``.
 """
 
 from __future__ import annotations
 
-from typing import Optional
+from dataclasses import dataclass, field
+from typing import Callable, Optional, Sequence
 
-from gaitlab.config import RewardConfig
+import numpy as np
+
+from gaitlab.config import ConfigError, RewardConfig
+from gaitlab.config.env import REWARD_TERM_WEIGHTS
+
+PENALTY = "penalty"  # the fall penalty's name beside the terms' in the reward's parts
+
+
+@dataclass(frozen=True, slots=True)
+class StepContext:
+    """What the running terms read of one physics step (SI units)."""
+
+    dx_m: float  # forward (x) displacement of the base this step
+    dt_s: float  # the physics step
+    body_rate_radps: Sequence[float]  # roll, pitch, yaw rates (in env.angular_rate_frame)
+    falling: bool  # Eq 3.3's flag: see is_falling
+    motor_torques_nm: np.ndarray = field(default_factory=lambda: np.zeros(8))
+    motor_velocities_radps: np.ndarray = field(default_factory=lambda: np.zeros(8))
+    action: np.ndarray = field(default_factory=lambda: np.zeros(0))  # the policy's action held this step
+    previous_action: Optional[np.ndarray] = None  # the action of the physics step before; None on an episode's first
+
+    @property
+    def power_w(self) -> float:
+        """Mechanical power of the motors, sum |tau * omega| (computed when read)."""
+        return float(np.abs(self.motor_torques_nm * self.motor_velocities_radps).sum())
+
+
+RewardTerm = Callable[[StepContext, RewardConfig], float]
+REWARD_TERMS: dict[str, RewardTerm] = {}
+
+
+def reward_term(name: str) -> Callable[[RewardTerm], RewardTerm]:
+    """Register the decorated function as the running term ``name`` (its unweighted value)."""
+
+    def register(term: RewardTerm) -> RewardTerm:
+        if name in REWARD_TERMS or name == PENALTY:
+            raise ValueError(f"reward term {name!r} is already taken")
+        if name not in REWARD_TERM_WEIGHTS:
+            raise ValueError(f"reward term {name!r}: give it a default weight in REWARD_TERM_WEIGHTS "
+                             "(gaitlab/config/env.py)")
+        REWARD_TERMS[name] = term
+        return term
+
+    return register
 
 
 def is_falling(pitch_rate_radps: float, threshold_radps: float) -> bool:
@@ -15,29 +66,43 @@ def is_falling(pitch_rate_radps: float, threshold_radps: float) -> bool:
     return abs(pitch_rate_radps) > threshold_radps
 
 
-def progress_reward(dx_m: float, dt_s: float, weight: float, falling: bool, v_max_mps: Optional[float] = None) -> float:
-    """``weight * dx/dt``: forward velocity reward (m/s scaled), zero while falling; the
-    velocity capped at ``v_max_mps`` when given (an extension)."""
-    if falling:
+@reward_term("progress")
+def progress(ctx: StepContext, cfg: RewardConfig) -> float:
+    """Forward velocity dx/dt (m/s), 0 while falling (Eq 3.3); at most ``v_max_mps`` when set."""
+    if ctx.falling:
         return 0.0
-    velocity = dx_m / dt_s
-    if v_max_mps is not None and velocity > v_max_mps:
-        velocity = v_max_mps
-    return weight * velocity
+    velocity = ctx.dx_m / ctx.dt_s
+    if cfg.v_max_mps is not None and velocity > cfg.v_max_mps:
+        return cfg.v_max_mps
+    return velocity
 
 
-def energy_cost(power_w: float, dt_s: float, weight: float) -> float:
-    """``-weight * power * dt``: the cost of this step's mechanical work (J), an extension."""
-    return -weight * power_w * dt_s
+@reward_term("angular")
+def angular(ctx: StepContext, cfg: RewardConfig) -> float:
+    """-(|roll|, |pitch|, |yaw| rates) . ``angular_axes`` (rad/s; Eq 3.3 as written: axes [1, 1, 0])."""
+    axes, rates = cfg.angular_axes, ctx.body_rate_radps
+    return -(axes[0] * abs(rates[0]) + axes[1] * abs(rates[1]) + axes[2] * abs(rates[2]))
 
 
-def angular_penalty(body_rate_radps, weights) -> float:
-    """Weighted sum of |roll, pitch, yaw rates| (Eq 3.3 uses roll and pitch: [1, 1, 0])."""
-    return (
-        weights[0] * abs(body_rate_radps[0])
-        + weights[1] * abs(body_rate_radps[1])
-        + weights[2] * abs(body_rate_radps[2])
-    )
+@reward_term("energy")
+def energy(ctx: StepContext, cfg: RewardConfig) -> float:
+    """-(mechanical work this step): -sum |tau * omega| dt over the motors (J)."""
+    return -ctx.power_w * ctx.dt_s
+
+
+def active_terms(cfg: RewardConfig) -> tuple[str, ...]:
+    """Names of the terms of non-zero weight, in ``env.reward.terms`` order."""
+    names = tuple(name for name, weight in cfg.terms.items() if weight)
+    for name in names:
+        if name not in REWARD_TERMS:
+            raise ConfigError(f"env.reward.terms.{name}: no such reward term in gaitlab.envs.rewards; "
+                              f"known terms: {', '.join(REWARD_TERMS)}")
+    return names
+
+
+def weighted_terms(ctx: StepContext, cfg: RewardConfig) -> dict[str, float]:
+    """Weight x value of each term of non-zero weight this step, by name."""
+    return {name: weight * REWARD_TERMS[name](ctx, cfg) for name, weight in cfg.terms.items() if weight}
 
 
 def termination_penalty(kind: str, scale: float, t_s: float, t_max_s: float, x_m: float, goal_m: float) -> float:
@@ -51,29 +116,23 @@ def termination_penalty(kind: str, scale: float, t_s: float, t_max_s: float, x_m
 
 def step_reward(
     cfg: RewardConfig,
+    ctx: StepContext,
     *,
-    dx_m: float,
-    dt_s: float,
-    body_rate_radps,
     done: bool,
     reached_goal: bool,
     t_s: float,
     t_max_s: float,
     x_m: float,
     goal_m: float,
-    power_w: float = 0.0,
-) -> tuple[float, float, float, float, float]:
-    """Eq 3.3 / 4.1 piecewise reward; returns (reward, progress, angular, penalty, energy) terms.
+) -> tuple[float, dict[str, float]]:
+    """Eq 3.3 / Eq 4.1 piecewise: (reward, its parts by name) of one physics step.
 
-    The energy term (``cfg.energy_weight`` x joules this step) is 0 unless configured; like the
-    other running terms it is not paid on the final step, which is only the penalty (Eq 3.3)."""
+    Running, the parts are :func:`weighted_terms`. The final step pays only the fall penalty
+    (part ``penalty``) when the episode ends short of the goal, nothing when it reaches it."""
     if done:
         if reached_goal:
-            return 0.0, 0.0, 0.0, 0.0, 0.0
+            return 0.0, {}
         penalty = termination_penalty(cfg.penalty, cfg.penalty_scale, t_s, t_max_s, x_m, goal_m)
-        return penalty, 0.0, 0.0, penalty, 0.0
-    falling = is_falling(body_rate_radps[1], cfg.falling_pitch_rate_radps)
-    progress = progress_reward(dx_m, dt_s, cfg.progress_weight, falling, cfg.v_max_mps)
-    angular = -angular_penalty(body_rate_radps, cfg.angular_weights)
-    energy = energy_cost(power_w, dt_s, cfg.energy_weight) if cfg.energy_weight else 0.0
-    return progress + angular + energy, progress, angular, 0.0, energy
+        return penalty, {PENALTY: penalty}
+    parts = weighted_terms(ctx, cfg)
+    return sum(parts.values(), 0.0), parts

@@ -290,3 +290,22 @@ def test_last_step_reports_the_episode_sum_of_each_reward_term():
         assert episode["penalty"] == pytest.approx(0.0)  # time limit reached: -1000 + 1000 * t / t_max
     finally:
         env.close()
+
+
+@pytest.mark.parametrize("overrides, parts", [((), ("progress", "angular", "penalty")),
+                                              (("env.reward.terms.energy=0.5",), ("progress", "angular", "energy", "penalty"))])
+def test_info_holds_each_active_term_and_the_penalty_and_the_episode_their_sums(overrides, parts):
+    env = LocomotionEnv(load_config(["method=cpg", "env.time_limit_s=0.1", *overrides]))
+    try:
+        env.reset(seed=1)
+        sums, done, info = dict.fromkeys(parts, 0.0), False, {}
+        while not done:
+            _, reward, terminated, truncated, info = env.step(np.zeros(7, dtype=np.float32))
+            done = terminated or truncated
+            assert tuple(info["reward_terms"]) == parts and sum(info["reward_terms"].values()) == pytest.approx(reward)
+            for name, value in info["reward_terms"].items():
+                sums[name] += value
+        assert info["episode_reward_terms"] == pytest.approx(sums)
+        assert sums.get("energy", -1.0) < 0  # paid every running step when weighted
+    finally:
+        env.close()

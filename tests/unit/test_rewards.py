@@ -2,22 +2,39 @@
 
 import math
 
+import numpy as np
 import pytest
 
 from gaitlab.config import RewardConfig
 from gaitlab.envs import rewards
 
 DT = 1.0 / 500
+TEXT_AXES = [1.0, 1.0, 0.0]  # Eq 3.3 as written: |w_x| + |w_y| (roll, pitch)
 
 
-def test_progress_reward_is_ten_times_forward_velocity():
-    # 2 mm in one 2 ms step is 1 m/s -> 10 (DESIGN §4.2).
-    assert rewards.progress_reward(0.002, DT, 10.0, falling=False) == pytest.approx(10.0)
-    assert rewards.progress_reward(-0.001, DT, 10.0, falling=False) == pytest.approx(-5.0)
+def _ctx(dx_m=0.001, rates=(0.1, -0.2, 0.0), falling=None, **kwargs):
+    """A step context; ``falling`` from the pitch rate at the plain env's 2 rad/s unless given."""
+    falling = rewards.is_falling(rates[1], 2.0) if falling is None else falling
+    return rewards.StepContext(dx_m=dx_m, dt_s=DT, body_rate_radps=rates, falling=falling, **kwargs)
 
 
-def test_progress_reward_is_nullified_while_falling():
-    assert rewards.progress_reward(0.002, DT, 10.0, falling=True) == 0.0
+def _reward(cfg, ctx=None, **overrides):
+    args = dict(done=False, reached_goal=False, t_s=1.0, t_max_s=10.0, x_m=2.0, goal_m=10.0)
+    args.update(overrides)
+    return rewards.step_reward(cfg, ctx or _ctx(), **args)
+
+
+def test_progress_is_forward_velocity_and_weighs_ten():
+    # 2 mm in one 2 ms step is 1 m/s -> 10 at Eq 3.3's weight.
+    cfg = RewardConfig()
+    assert rewards.progress(_ctx(dx_m=0.002), cfg) == pytest.approx(1.0)
+    assert rewards.progress(_ctx(dx_m=-0.001), cfg) == pytest.approx(-0.5)
+    assert rewards.weighted_terms(_ctx(dx_m=0.002, rates=(0.0, 0.0, 0.0)), cfg) == {"progress": pytest.approx(10.0),
+                                                                                   "angular": 0.0}
+
+
+def test_progress_is_nullified_while_falling():
+    assert rewards.progress(_ctx(dx_m=0.002, falling=True), RewardConfig()) == 0.0
 
 
 def test_falling_flag_uses_absolute_pitch_rate_threshold():
@@ -25,11 +42,12 @@ def test_falling_flag_uses_absolute_pitch_rate_threshold():
     assert not rewards.is_falling(1.99, 2.0) and not rewards.is_falling(-2.4, 2.5)
 
 
-def test_angular_penalty_uses_roll_and_yaw_rates_by_default_as_the_thesis_code():
-    weights = RewardConfig().angular_weights  # the code's |w_roll| + |w_yaw|; the text's roll + pitch is [1, 1, 0]
-    assert rewards.angular_penalty((0.3, -0.4, 5.0), weights) == pytest.approx(5.3)
-    assert rewards.angular_penalty((0.3, -0.4, 5.0), [1.0, 1.0, 0.0]) == pytest.approx(0.7)
-    assert rewards.angular_penalty((0.3, -0.4, 5.0), [1.0, 1.0, 0.5]) == pytest.approx(3.2)
+def test_angular_term_uses_roll_and_yaw_rates_by_default_as_the_thesis_code():
+    ctx = _ctx(rates=(0.3, -0.4, 5.0))
+    assert rewards.angular(ctx, RewardConfig()) == pytest.approx(-5.3)
+    assert rewards.angular(ctx, RewardConfig(angular_axes=TEXT_AXES)) == pytest.approx(-0.7)
+    assert rewards.angular(ctx, RewardConfig(angular_axes=[1.0, 1.0, 0.5])) == pytest.approx(-3.2)
+    assert rewards.weighted_terms(ctx, RewardConfig(terms={"angular": 2.0}))["angular"] == pytest.approx(-10.6)
 
 
 def test_time_penalty_of_eq_3_3_shrinks_with_episode_duration():
@@ -48,59 +66,51 @@ def test_unknown_penalty_is_rejected_with_its_key():
         rewards.termination_penalty("speed", 1000.0, 1.0, 10.0, 1.0, 10.0)
 
 
-def _reward(cfg, **overrides):
-    args = dict(dx_m=0.001, dt_s=DT, body_rate_radps=(0.1, -0.2, 0.0), done=False, reached_goal=False,
-                t_s=1.0, t_max_s=10.0, x_m=2.0, goal_m=10.0)
-    args.update(overrides)
-    return rewards.step_reward(cfg, **args)
-
-
-TEXT_AXES = [1.0, 1.0, 0.0]  # Eq 3.3 as written: |w_x| + |w_y| (roll, pitch)
-
-
 def test_step_reward_while_running_is_progress_minus_angular_rates():
-    rates = (0.1, -0.2, 0.05)
-    total, progress, angular, penalty, _ = _reward(RewardConfig(angular_weights=TEXT_AXES), body_rate_radps=rates)
-    assert progress == pytest.approx(5.0) and angular == pytest.approx(-0.3) and penalty == 0.0
+    ctx = _ctx(rates=(0.1, -0.2, 0.05))
+    total, parts = _reward(RewardConfig(angular_axes=TEXT_AXES), ctx)
+    assert parts == {"progress": pytest.approx(5.0), "angular": pytest.approx(-0.3)}
     assert total == pytest.approx(4.7)
-    total, _, angular, _, _ = _reward(RewardConfig(), body_rate_radps=rates)  # the code's roll + yaw
-    assert angular == pytest.approx(-0.15) and total == pytest.approx(4.85)
+    total, parts = _reward(RewardConfig(), ctx)  # the code's roll + yaw
+    assert parts["angular"] == pytest.approx(-0.15) and total == pytest.approx(4.85)
 
 
 def test_step_reward_drops_progress_when_pitch_rate_signals_a_fall():
-    total, progress, _, _, _ = _reward(RewardConfig(angular_weights=TEXT_AXES), body_rate_radps=(0.0, 3.0, 0.0))
-    assert progress == 0.0 and total == pytest.approx(-3.0)
-    total, progress, _, _, _ = _reward(RewardConfig(), body_rate_radps=(0.0, 3.0, 0.0))
-    assert progress == 0.0 and total == 0.0  # the code's axes do not penalise the pitch rate itself
+    ctx = _ctx(rates=(0.0, 3.0, 0.0))
+    total, parts = _reward(RewardConfig(angular_axes=TEXT_AXES), ctx)
+    assert parts["progress"] == 0.0 and total == pytest.approx(-3.0)
+    total, parts = _reward(RewardConfig(), ctx)
+    assert parts["progress"] == 0.0 and total == 0.0  # the code's axes do not penalise the pitch rate itself
 
 
 def test_step_reward_on_failure_is_only_the_penalty():
-    total, progress, angular, penalty, _ = _reward(RewardConfig(), done=True, t_s=4.0)
-    assert (progress, angular) == (0.0, 0.0)
-    assert total == penalty == pytest.approx(-600.0)
-    total, *_ = _reward(RewardConfig(penalty="distance"), done=True, x_m=2.5)
+    total, parts = _reward(RewardConfig(), done=True, t_s=4.0)
+    assert parts == {"penalty": pytest.approx(-600.0)} and total == parts["penalty"]
+    total, _ = _reward(RewardConfig(penalty="distance"), done=True, x_m=2.5)
     assert total == pytest.approx(-750.0)
 
 
 def test_reaching_the_goal_gives_zero_and_no_bonus():
-    assert _reward(RewardConfig(), done=True, reached_goal=True, x_m=10.0) == (0.0, 0.0, 0.0, 0.0, 0.0)
+    assert _reward(RewardConfig(), done=True, reached_goal=True, x_m=10.0) == (0.0, {})
 
 
 def test_fall_is_worth_little_progress_at_500_hz():
-    # DESIGN §5: 1 m/s for one step pays 10; a -1000 fall equals 100 steps = 0.2 s at 1 m/s.
-    per_step = rewards.progress_reward(1.0 * DT, DT, 10.0, falling=False)
+    # 1 m/s for one step pays 10; a -1000 fall equals 100 steps = 0.2 s at 1 m/s.
+    per_step = rewards.weighted_terms(_ctx(dx_m=1.0 * DT, rates=(0.0, 0.0, 0.0)), RewardConfig())["progress"]
     assert math.isclose(1000.0 / per_step * DT * 1.0, 0.2)
 
 
 def test_velocity_cap_limits_what_progress_pays():
     cfg = RewardConfig(v_max_mps=0.8)
-    assert rewards.progress_reward(0.004, DT, 10.0, False, cfg.v_max_mps) == pytest.approx(8.0)  # 2 m/s -> 0.8
-    assert rewards.progress_reward(0.001, DT, 10.0, False, cfg.v_max_mps) == pytest.approx(5.0)  # below the cap
-    assert rewards.progress_reward(-0.002, DT, 10.0, False, cfg.v_max_mps) == pytest.approx(-10.0)  # backward unchanged
+    assert rewards.progress(_ctx(dx_m=0.004), cfg) == pytest.approx(0.8)  # 2 m/s -> 0.8
+    assert rewards.progress(_ctx(dx_m=0.001), cfg) == pytest.approx(0.5)  # below the cap
+    assert rewards.progress(_ctx(dx_m=-0.002), cfg) == pytest.approx(-1.0)  # backward unchanged
 
 
 def test_energy_term_charges_each_joule_of_mechanical_work():
     # 8 motors, 30 W in all for one 2 ms step = 0.06 J; weight 2 per J -> -0.12
-    total, progress, angular, _, energy = _reward(RewardConfig(energy_weight=2.0), power_w=30.0)
-    assert energy == pytest.approx(-0.12) and total == pytest.approx(progress + angular - 0.12)
-    assert _reward(RewardConfig(), power_w=30.0)[4] == 0.0  # off by default: the thesis reward
+    ctx = _ctx(motor_torques_nm=np.full(8, 3.0), motor_velocities_radps=np.array([1.25, -1.25] * 4))
+    assert ctx.power_w == pytest.approx(30.0) and rewards.energy(ctx, RewardConfig()) == pytest.approx(-0.06)
+    total, parts = _reward(RewardConfig(terms={"energy": 2.0}), ctx)
+    assert parts["energy"] == pytest.approx(-0.12) and total == pytest.approx(parts["progress"] + parts["angular"] - 0.12)
+    assert "energy" not in _reward(RewardConfig(), ctx)[1]  # off by default: the thesis reward
