@@ -47,7 +47,8 @@ def test_a_term_needs_a_free_name_with_a_default_weight():
 
 def test_the_defaults_are_eq_3_3_with_the_thesis_codes_axes():
     reward = load_config([]).env.reward
-    assert reward.terms == {"progress": 10.0, "angular": 1.0, "energy": 0.0} and reward.angular_axes == [1.0, 0.0, 1.0]
+    weighted = {name: weight for name, weight in reward.terms.items() if weight}  # the extensions are off
+    assert weighted == {"progress": 10.0, "angular": 1.0} and reward.angular_axes == [1.0, 0.0, 1.0]
     assert rewards.active_terms(reward) == ("progress", "angular")
 
 
@@ -110,7 +111,8 @@ def test_an_old_runs_config_loads_with_its_weights_as_terms_and_pays_the_same(ol
     assert "terms" not in saved["env"]["reward"]
     reward = to_config(OmegaConf.merge(OmegaConf.structured(Config), completed)).env.reward
     before = saved["env"]["reward"]
-    assert reward.terms == {"progress": before["progress_weight"], "angular": 1.0, "energy": before["energy_weight"]}
+    assert reward.terms == {**REWARD_TERM_WEIGHTS, "progress": before["progress_weight"], "angular": 1.0,
+                            "energy": before["energy_weight"]}
     assert reward.angular_axes == before["angular_weights"]
     assert completed["env"]["reward"]["energy_weight"] == before["energy_weight"]  # analysis reads the old keys still
     ctx = _ctx()
@@ -123,4 +125,5 @@ def test_a_saved_config_with_terms_is_read_as_saved():
     saved = _saved_old_config(terms={"progress": 10.0, "angular": 2.0, "energy": 1.0}, angular_axes=[0.0, 1.0, 0.0],
                               progress_weight=10.0, angular_weights=[0.0, 2.0, 0.0], energy_weight=1.0)
     reward = to_config(OmegaConf.merge(OmegaConf.structured(Config), complete_saved_config(saved))).env.reward
-    assert reward.terms == {"progress": 10.0, "angular": 2.0, "energy": 1.0} and reward.angular_axes == [0.0, 1.0, 0.0]
+    assert reward.terms == {**REWARD_TERM_WEIGHTS, "progress": 10.0, "angular": 2.0, "energy": 1.0}
+    assert reward.angular_axes == [0.0, 1.0, 0.0]
