@@ -50,6 +50,7 @@ REWARD_TERM_WEIGHTS: dict[str, float] = {
     "progress": 10.0,  # forward velocity (m/s), 0 while falling, capped at v_max_mps
     "angular": 1.0,  # -(angular_axes . |roll, pitch, yaw rates|) (rad/s)
     "energy": 0.0,  # -(mechanical work this step) (J): sum |tau * omega| dt over the 8 motors (thesis §5.2)
+    "action_rate": 0.0,  # -sum (a - a_previous)^2 over the policy's action entries, once per control step
 }
 ANGULAR_AXES = [1.0, 0.0, 1.0]  # |roll rate| + |yaw rate|: the thesis code's (Eq 3.3 as written: [1, 1, 0])
 # Spellings of the weights before env.reward.terms (old runs' configs, old command lines); each

@@ -90,6 +90,16 @@ def energy(ctx: StepContext, cfg: RewardConfig) -> float:
     return -ctx.power_w * ctx.dt_s
 
 
+@reward_term("action_rate")
+def action_rate(ctx: StepContext, cfg: RewardConfig) -> float:
+    """-sum (a - a_previous)^2 over the action's entries: the cost of changing the action. 0 on an
+    episode's first step and on the physics steps that hold an action (control.action_repeat)."""
+    if ctx.previous_action is None:
+        return 0.0
+    change = ctx.action - ctx.previous_action
+    return -float(np.dot(change, change))
+
+
 def active_terms(cfg: RewardConfig) -> tuple[str, ...]:
     """Names of the terms of non-zero weight, in ``env.reward.terms`` order."""
     names = tuple(name for name, weight in cfg.terms.items() if weight)

@@ -127,3 +127,34 @@ def test_a_saved_config_with_terms_is_read_as_saved():
     reward = to_config(OmegaConf.merge(OmegaConf.structured(Config), complete_saved_config(saved))).env.reward
     assert reward.terms == {**REWARD_TERM_WEIGHTS, "progress": 10.0, "angular": 2.0, "energy": 1.0}
     assert reward.angular_axes == [0.0, 1.0, 0.0]
+
+
+def test_action_rate_is_minus_the_squared_change_of_the_action():
+    cfg = RewardConfig()
+    ctx = _ctx(action=np.array([0.5, -0.5, 1.0]), previous_action=np.array([0.0, 0.5, 1.0]))
+    assert rewards.action_rate(ctx, cfg) == pytest.approx(-1.25)  # 0.5^2 + 1^2
+    assert rewards.action_rate(_ctx(action=np.array([0.5, -0.5, 1.0])), cfg) == 0.0  # an episode's first step
+    assert "action_rate" not in rewards.weighted_terms(ctx, cfg)  # weight 0 by default
+    assert rewards.weighted_terms(ctx, RewardConfig(terms={"action_rate": 0.1}))["action_rate"] == pytest.approx(-0.125)
+
+
+def _rollout(*overrides, steps=25):
+    from gaitlab.envs.locomotion import LocomotionEnv
+
+    env = LocomotionEnv(load_config(["method=cpg", "env.time_limit_s=0.05", *overrides]))
+    actions = np.random.default_rng(0).uniform(-1, 1, size=(steps, 7)).astype(np.float32)
+    try:
+        env.reset(seed=0)
+        rewards_ = [env.step(action)[1] for action in actions]
+    finally:
+        env.close()
+    return np.array(rewards_), actions.astype(np.float64)
+
+
+def test_action_rate_at_weight_0_leaves_the_rewards_as_they_were_and_is_paid_per_change():
+    default, actions = _rollout()
+    np.testing.assert_array_equal(_rollout("env.reward.terms.action_rate=0.0")[0], default)
+    weighted, _ = _rollout("env.reward.terms.action_rate=0.1")
+    change = -0.1 * (np.diff(actions, axis=0) ** 2).sum(axis=1)  # from the second step on
+    np.testing.assert_allclose(weighted[1:-1], default[1:-1] + change[:-1], rtol=0, atol=1e-12)
+    assert weighted[0] == default[0] and weighted[-1] == default[-1]  # no previous action; the final step pays the penalty only
