@@ -10,7 +10,7 @@ ENV_NAMES = ("plain", "slope")
 TASKS = ("train", "evaluate", "rollout", "bench", "collect", "vae", "video", "probe", "fork", "search")
 
 
-PENALTIES = ("time", "distance")
+PENALTIES = ("time", "distance", "none")  # Eq 3.3, Eq 4.1, or no fall penalty (legged_gym: termination 0)
 
 
 ACTIVATIONS = ("tanh", "relu", "elu", "leaky_relu")

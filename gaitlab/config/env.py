@@ -51,6 +51,7 @@ REWARD_TERM_WEIGHTS: dict[str, float] = {
     "angular": 1.0,  # -(angular_axes . |roll, pitch, yaw rates|) (rad/s)
     "energy": 0.0,  # -(mechanical work this step) (J): sum |tau * omega| dt over the 8 motors (thesis §5.2)
     "action_rate": 0.0,  # -sum (a - a_previous)^2 over the policy's action entries, once per control step
+    "velocity_tracking": 0.0,  # exp(-(v_x - tracking_velocity_mps)^2 / tracking_sigma), in (0, 1] (legged_gym)
 }
 ANGULAR_AXES = [1.0, 0.0, 1.0]  # |roll rate| + |yaw rate|: the thesis code's (Eq 3.3 as written: [1, 1, 0])
 # Spellings of the weights before env.reward.terms (old runs' configs, old command lines); each
@@ -92,6 +93,12 @@ class RewardConfig:
     penalty: str = "time"
     penalty_scale: float = 1000.0
     v_max_mps: Optional[float] = None  # an extension (thesis §5.2): the velocity the progress term pays at most
+    # Beyond the thesis (legged_gym, the EPFL CPG-RL code): the velocity_tracking term's target and
+    # kernel width, and "only positive rewards" (each running step's total clipped at 0, so that
+    # ending an episode early never pays).
+    tracking_velocity_mps: float = 1.0
+    tracking_sigma: float = 0.25
+    only_positive: bool = False
     # the old spellings (null: not given)
     progress_weight: Optional[float] = None
     angular_weights: Optional[list[float]] = None
@@ -106,12 +113,14 @@ class RewardConfig:
         require(
             self.penalty in PENALTIES,
             "env.reward.penalty",
-            f"unknown penalty {self.penalty!r}; choose one of {PENALTIES} (time = Eq 3.3, distance = Eq 4.1)",
+            f"unknown penalty {self.penalty!r}; choose one of {PENALTIES} (time = Eq 3.3, distance = Eq 4.1, none = 0)",
         )
         require(self.falling_pitch_rate_radps > 0, "env.reward.falling_pitch_rate_radps", "must be positive")
         require(self.penalty_scale >= 0, "env.reward.penalty_scale", "must be >= 0")
         if self.v_max_mps is not None:
             require(self.v_max_mps > 0, "env.reward.v_max_mps", "must be positive or null (no cap)")
+        require(self.tracking_velocity_mps > 0, "env.reward.tracking_velocity_mps", "must be positive (m/s)")
+        require(self.tracking_sigma > 0, "env.reward.tracking_sigma", "must be positive ((m/s)^2)")
 
     def _check_terms(self) -> None:
         """Known names, weights >= 0; terms left out keep their default weights."""

@@ -12,6 +12,7 @@ Adding a term: one function here and its default weight in ``REWARD_TERM_WEIGHTS
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Callable, Optional, Sequence
 
@@ -100,6 +101,16 @@ def action_rate(ctx: StepContext, cfg: RewardConfig) -> float:
     return -float(np.dot(change, change))
 
 
+@reward_term("velocity_tracking")
+def velocity_tracking(ctx: StepContext, cfg: RewardConfig) -> float:
+    """exp(-(dx/dt - tracking_velocity_mps)^2 / tracking_sigma): 1 at the target forward velocity,
+    falling off with the squared error (legged_gym's tracking kernel), 0 while falling."""
+    if ctx.falling:
+        return 0.0
+    error = ctx.dx_m / ctx.dt_s - cfg.tracking_velocity_mps
+    return math.exp(-error * error / cfg.tracking_sigma)
+
+
 def active_terms(cfg: RewardConfig) -> tuple[str, ...]:
     """Names of the terms of non-zero weight, in ``env.reward.terms`` order."""
     names = tuple(name for name, weight in cfg.terms.items() if weight)
@@ -121,7 +132,9 @@ def termination_penalty(kind: str, scale: float, t_s: float, t_max_s: float, x_m
         return -scale + scale * t_s / t_max_s
     if kind == "distance":
         return -scale + scale * x_m / goal_m
-    raise ValueError(f"env.reward.penalty: unknown penalty {kind!r}; choose time or distance")
+    if kind == "none":
+        return 0.0
+    raise ValueError(f"env.reward.penalty: unknown penalty {kind!r}; choose time, distance or none")
 
 
 def step_reward(
@@ -138,11 +151,13 @@ def step_reward(
     """Eq 3.3 / Eq 4.1 piecewise: (reward, its parts by name) of one physics step.
 
     Running, the parts are :func:`weighted_terms`. The final step pays only the fall penalty
-    (part ``penalty``) when the episode ends short of the goal, nothing when it reaches it."""
+    (part ``penalty``) when the episode ends short of the goal, nothing when it reaches it. With
+    ``only_positive`` a running step's total is clipped at 0 (its parts are kept as paid before it)."""
     if done:
         if reached_goal:
             return 0.0, {}
         penalty = termination_penalty(cfg.penalty, cfg.penalty_scale, t_s, t_max_s, x_m, goal_m)
         return penalty, {PENALTY: penalty}
     parts = weighted_terms(ctx, cfg)
-    return sum(parts.values(), 0.0), parts
+    total = sum(parts.values(), 0.0)
+    return (max(total, 0.0) if cfg.only_positive else total), parts

@@ -158,3 +158,36 @@ def test_action_rate_at_weight_0_leaves_the_rewards_as_they_were_and_is_paid_per
     change = -0.1 * (np.diff(actions, axis=0) ** 2).sum(axis=1)  # from the second step on
     np.testing.assert_allclose(weighted[1:-1], default[1:-1] + change[:-1], rtol=0, atol=1e-12)
     assert weighted[0] == default[0] and weighted[-1] == default[-1]  # no previous action; the final step pays the penalty only
+
+
+def test_velocity_tracking_is_legged_gyms_exp_kernel():
+    cfg = load_config(["env.reward.terms.velocity_tracking=1", "env.reward.tracking_velocity_mps=1.0",
+                       "env.reward.tracking_sigma=0.25"]).env.reward
+    at_target = rewards.velocity_tracking(_ctx(dx_m=1.0 * DT), cfg)
+    slow = rewards.velocity_tracking(_ctx(dx_m=0.5 * DT), cfg)
+    assert at_target == pytest.approx(1.0)
+    assert slow == pytest.approx(np.exp(-0.25 / 0.25))  # error 0.5 m/s: exp(-1)
+    assert rewards.velocity_tracking(_ctx(dx_m=1.0 * DT, falling=True), cfg) == 0.0
+    assert "velocity_tracking" in rewards.weighted_terms(_ctx(), cfg)
+
+
+def test_termination_zero_and_only_positive_rewards():
+    thesis = load_config().env.reward
+    legged = load_config(["env.reward.penalty=none", "env.reward.only_positive=true"]).env.reward
+    done = dict(done=True, reached_goal=False, t_s=2.0, t_max_s=10.0, x_m=1.0, goal_m=10.0)
+    assert rewards.step_reward(thesis, _ctx(), **done)[0] == pytest.approx(-1000 + 1000 * 2.0 / 10.0)  # Eq 3.3
+    assert rewards.step_reward(legged, _ctx(), **done) == (0.0, {"penalty": 0.0})
+    running = dict(done=False, reached_goal=False, t_s=2.0, t_max_s=10.0, x_m=1.0, goal_m=10.0)
+    backwards = _ctx(dx_m=-0.002)  # 10 * -1 m/s minus the angular term: negative
+    assert rewards.step_reward(thesis, backwards, **running)[0] < 0
+    total, parts = rewards.step_reward(legged, backwards, **running)
+    assert total == 0.0 and parts["progress"] < 0  # the total is clipped, the parts say what each paid
+    forwards = _ctx(dx_m=0.003)
+    assert rewards.step_reward(legged, forwards, **running)[0] == rewards.step_reward(thesis, forwards, **running)[0]
+
+
+def test_the_new_reward_settings_are_checked_by_key():
+    for override, key in (("env.reward.tracking_sigma=0", "tracking_sigma"), ("env.reward.penalty=zero", "penalty"),
+                          ("env.reward.tracking_velocity_mps=-1", "tracking_velocity_mps")):
+        with pytest.raises(ConfigError, match=key):
+            load_config([override])
