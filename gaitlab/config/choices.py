@@ -52,3 +52,4 @@ VIDEO_FORMATS = ("mp4", "gif")
 VAE_ACTIVATIONS = ("tanh", "sigmoid")
 PPO_DISTRIBUTIONS = ("gaussian", "gsde", "squashed_gsde")
 LR_SCHEDULES = ("constant", "linear")
+EXTRA_OBSERVATIONS = ("yaw", "lateral_offset")  # env.observe: gaitlab.envs.observations

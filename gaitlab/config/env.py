@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from typing import Any, Optional
 
 from gaitlab.config.checks import check_optional_range, check_range, require
-from gaitlab.config.choices import ENV_NAMES, PENALTIES, START_POSES
+from gaitlab.config.choices import ENV_NAMES, EXTRA_OBSERVATIONS, PENALTIES, START_POSES
 
 
 @dataclass
@@ -325,6 +325,9 @@ class EnvConfig:
     # flag: `body` (DESIGN §4.1) or `world` (the thesis code's getBaseVelocity rates; forward
     # is world x here, so world roll/pitch/yaw rates are about x/y/z).
     angular_rate_frame: str = "body"
+    # Beyond Tables 3.3 / 3.4: extra observations, in this order (gaitlab.envs.observations), e.g.
+    # [yaw, lateral_offset]; empty: the thesis's observation.
+    observe: list[str] = field(default_factory=list)
     vision: bool = False
     latent_dim: int = 16
     latent_every_steps: int = 50
@@ -348,5 +351,9 @@ class EnvConfig:
         require(self.start_pose in START_POSES, "env.start_pose",
                  f"unknown {self.start_pose!r}; choose one of {START_POSES}")
         require(self.latent_every_steps > 0, "env.latent_every_steps", "must be positive (thesis: 50)")
+        for name in self.observe:
+            require(name in EXTRA_OBSERVATIONS, "env.observe",
+                    f"unknown observation {name!r}; choose from {EXTRA_OBSERVATIONS}")
+        require(len(set(self.observe)) == len(self.observe), "env.observe", f"lists an entry twice: {self.observe}")
         require(self.angular_rate_frame in ("body", "world"), "env.angular_rate_frame",
                  f"unknown {self.angular_rate_frame!r}; choose body or world")

@@ -18,6 +18,7 @@ from gymnasium import spaces
 
 from gaitlab import cpg
 from gaitlab.config import Config, ConfigError
+from gaitlab.envs import observations
 from gaitlab.envs.actions import cpg_param_bounds, make_action_model
 from gaitlab.envs.noise import ActuationDelay, MotorTargetNoise, SensorNoise, draw_randomization
 from gaitlab.envs.rewards import PENALTY, StepContext, active_terms, is_falling, step_reward
@@ -82,8 +83,10 @@ class LocomotionEnv(gym.Env):
         if not self.clip_observations:  # the declared Box must hold every start gait
             cpg_low[:7] = np.minimum(cpg_low[:7], self._init_low)
             cpg_high[:7] = np.maximum(cpg_high[:7], self._init_high)
-        low = [ROBOT_OBS_LOW] + ([cpg_low] if self.uses_cpg else [])
-        high = [ROBOT_OBS_HIGH] + ([cpg_high] if self.uses_cpg else [])
+        self._extra_observations = list(env_cfg.observe)
+        extra_low, extra_high = observations.bounds(self._extra_observations)
+        low = [ROBOT_OBS_LOW] + ([cpg_low] if self.uses_cpg else []) + [extra_low]
+        high = [ROBOT_OBS_HIGH] + ([cpg_high] if self.uses_cpg else []) + [extra_high]
         if self.latent_source is not None:
             bound = LATENT_BOUND if self.clip_observations else np.inf
             low.append(np.full(env_cfg.latent_dim, -bound))
@@ -295,6 +298,9 @@ class LocomotionEnv(gym.Env):
             obs[12:19] = self.actions.cpg.params
             obs[19] = self.actions.cpg.phase_rad
             end = 20
+        if self._extra_observations:
+            observations.read(self._extra_observations, state, obs[end:end + len(self._extra_observations)])
+            end += len(self._extra_observations)
         if self.latent_source is not None:
             obs[end:] = self._latent
         if self._noise is not None:
