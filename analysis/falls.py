@@ -33,9 +33,9 @@ import pandas as pd
 from analysis.collect import Run
 from analysis.grouping import Group
 from analysis.formatting import markdown_table, provenance, seeds_text
+from gaitlab.gaits import RAMP  # trace.csv's terrain column
 
 FALL_MARGIN_M = 0.5
-FLAT, RAMP = "flat", "ramp"  # trace.csv's terrain column: gaitlab.sim.terrain's kind of ground under the base
 START_PAD, RAMP_START, RAMP_MIDDLE, RAMP_END = "start pad", "ramp start", "ramp middle", "ramp end"
 PLATFORM = "platform"
 PLACES = (START_PAD, RAMP_START, RAMP_MIDDLE, RAMP_END, PLATFORM)

@@ -3,10 +3,10 @@ which CPG parameters sit on bounds").
 
 From the recorded trial of an evaluation (``eval*/trace.csv``: the fastest trial that reached
 the goal, else the longest; where the trace is not committed, the evaluation's
-``gait_summary.csv``, :mod:`analysis.gait_summary`), after the random start gait has been replaced (``t >= SETTLE_S``):
-the mean of each filtered CPG parameter (Eq 3.2's output, what the legs follow), the parameters
-that sit on a bound of the run's CPG ranges (Table 3.5 with its freq and duty ranges; within ``BOUND_FRACTION`` of their range for at least
-``ON_BOUND_SHARE`` of the steps), the forward speed and the stride length (speed / f). From all
+``gait_summary.csv``, :mod:`analysis.gait_summary`), the gait :mod:`gaitlab.gaits` computes:
+after the random start gait has been replaced, the mean of each filtered CPG parameter (Eq 3.2's
+output, what the legs follow), the parameters that sit on a bound of the run's CPG ranges
+(Table 3.5 with its freq and duty ranges), the forward speed and the stride length. From all
 trials of the evaluation (``trials.csv``): success, the mean lateral drift |y| at the end, and
 how soon the failed trials end (median duration).
 """
@@ -18,38 +18,15 @@ from collections import Counter
 from typing import Any, Callable, Optional, Sequence
 
 import numpy as np
-import pandas as pd
 
 from analysis.collect import Run
 from analysis.formatting import fmt, markdown_table
 from analysis.gait_summary import has_gait_data, has_trace, summary_gait
 from analysis.grouping import Group
 from analysis.labels import method_label, uses_cpg
-from gaitlab import cpg
+from gaitlab import cpg, gaits
 from gaitlab.config import CPGConfig
-
-SETTLE_S = 2.0  # the start gait is random (cpg.init_ranges); by 2 s the policy's gait has taken over
-BOUND_FRACTION = 0.02
-ON_BOUND_SHARE = 0.5
-
-
-def settled(trace: pd.DataFrame) -> pd.DataFrame:
-    """The trace after ``SETTLE_S``, or its second half when the trial ended sooner."""
-    later = trace[trace["t_s"] >= SETTLE_S]
-    return later if len(later) >= 2 else trace.iloc[len(trace) // 2:]
-
-
-def parameters_on_bounds(steps: pd.DataFrame, low: np.ndarray, high: np.ndarray) -> list[str]:
-    """``name=low`` / ``name=high`` for each CPG parameter that sits on a bound in ``steps``."""
-    found = []
-    for name, lo, hi in zip(cpg.PARAM_NAMES, low, high):
-        margin = BOUND_FRACTION * (hi - lo)
-        values = steps[name].to_numpy()
-        if np.mean(values <= lo + margin) >= ON_BOUND_SHARE:
-            found.append(f"{name}=low")
-        elif np.mean(values >= hi - margin) >= ON_BOUND_SHARE:
-            found.append(f"{name}=high")
-    return found
+from gaitlab.gaits import BOUND_FRACTION, ON_BOUND_SHARE, SETTLE_S
 
 
 def has_trials(run: Run) -> bool:
@@ -100,24 +77,14 @@ def run_dir_label(run: Run) -> str:
     return str(run.root.relative_to(run.base)) if run.root.is_relative_to(run.base) else str(run.root)
 
 
+def goal_m(run: Run) -> float:
+    """The run's goal distance (``env.goal_m``)."""
+    return float(run.get("env.goal_m", 10.0))
+
+
 def trace_gait(run: Run) -> dict[str, Any]:
-    """The gaits table's columns that come from the evaluation's trace.csv
-    (:data:`analysis.gait_summary.GAIT_COLUMNS`)."""
-    trace = run.trace()
-    steps = settled(trace)
-    low, high = cpg_bounds(run)
-    span_s = float(steps["t_s"].iloc[-1] - steps["t_s"].iloc[0])
-    speed = float(steps["x_m"].iloc[-1] - steps["x_m"].iloc[0]) / span_s if span_s > 0 else math.nan
-    gait: dict[str, Any] = {
-        "traced_reached_goal": bool(trace["x_m"].iloc[-1] >= float(run.get("env.goal_m", 10.0)) - 1e-6),
-        "traced_settled_s": round(span_s, 3),
-        "speed_mps": speed,
-    }
-    for name in cpg.PARAM_NAMES:
-        gait[name] = float(steps[name].mean())
-    gait["stride_m"] = speed / gait["f"] if gait["f"] > 0 else math.nan
-    gait["on_bounds"] = " ".join(parameters_on_bounds(steps, low, high))
-    return gait
+    """:func:`gaitlab.gaits.trace_gait` of the evaluation's trace.csv with the run's CPG ranges and goal."""
+    return gaits.trace_gait(run.trace(), *cpg_bounds(run), goal_m(run))
 
 
 def recorded_gait(run: Run) -> dict[str, Any]:

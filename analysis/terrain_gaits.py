@@ -4,7 +4,7 @@ adapt at ramp transitions; the table shows it per run, and whether an energy ter
 From the recorded trial of each evaluated CPG run on a path with ramps (``eval*/trace.csv``
 labels the terrain under the base at every step; where the trace is not committed, the
 evaluation's ``gait_summary.csv``, :mod:`analysis.gait_summary`), after the start gait has settled
-(:func:`analysis.gaits.settled`): the mean of each filtered CPG parameter on platforms and on
+(:func:`gaitlab.gaits.trace_terrain_gait`): the mean of each filtered CPG parameter on platforms and on
 ramps, their difference as a share of the parameter's Table 3.5 range, and the forward speed
 on each. Runs whose settled trace spends less than ``MIN_TERRAIN_S`` on either terrain (every
 plain run) give no row.
@@ -14,58 +14,20 @@ from __future__ import annotations
 
 from typing import Any, Optional, Sequence
 
-import numpy as np
-import pandas as pd
-
 from analysis.collect import Run
-from analysis.falls import FLAT, RAMP
 from analysis.formatting import fmt, markdown_table
 from analysis.gait_summary import has_trace, summary_terrain_gait
-from analysis.gaits import RowFn, carried_mark, cpg_bounds, rows_for, run_dir_label, settled, untraced_note
+from analysis.gaits import RowFn, carried_mark, cpg_bounds, rows_for, run_dir_label, untraced_note
 from analysis.grouping import Group
 from analysis.labels import method_label, uses_cpg
-from gaitlab import cpg
-
-MIN_TERRAIN_S = 0.5  # a terrain needs this much of the settled trace (a quarter-stride at 2 Hz is 0.125 s)
-
-
-def terrain_speed(steps: pd.DataFrame, kind: str) -> float:
-    """Forward speed [m/s] over the steps on ``kind``: the x advanced between consecutive steps
-    that are both on it, over the time between them (NaN when there are none)."""
-    labels = steps["terrain"].astype(str).to_numpy()
-    same = (labels[1:] == kind) & (labels[:-1] == kind)
-    dt = np.diff(steps["t_s"].to_numpy())[same]
-    dx = np.diff(steps["x_m"].to_numpy())[same]
-    return float(dx.sum() / dt.sum()) if dt.sum() > 0 else float("nan")
-
-
-def terrain_shift(steps: pd.DataFrame, low: np.ndarray, high: np.ndarray) -> Optional[dict[str, Any]]:
-    """Per-terrain means of the CPG parameters in ``steps`` and their shifts (ramp minus flat, as
-    a share of each parameter's range), or None when either terrain has under ``MIN_TERRAIN_S``."""
-    labels = steps["terrain"].astype(str)
-    dt_s = float(np.median(np.diff(steps["t_s"].to_numpy()))) if len(steps) > 1 else 0.0
-    seconds = {kind: float((labels == kind).sum()) * dt_s for kind in (FLAT, RAMP)}
-    if min(seconds.values()) < MIN_TERRAIN_S:
-        return None
-    row: dict[str, Any] = {"flat_s": seconds[FLAT], "ramp_s": seconds[RAMP],
-                           "speed_flat_mps": terrain_speed(steps, FLAT), "speed_ramp_mps": terrain_speed(steps, RAMP)}
-    shifts = {}
-    for name, lo, hi in zip(cpg.PARAM_NAMES, low, high):
-        flat, ramp = (float(steps.loc[labels == kind, name].mean()) for kind in (FLAT, RAMP))
-        row[f"{name}_flat"], row[f"{name}_ramp"] = flat, ramp
-        shifts[name] = (ramp - flat) / (hi - lo)
-        row[f"{name}_shift"] = shifts[name]
-    largest = max(shifts, key=lambda name: abs(shifts[name]))
-    row["largest_shift"] = largest
-    row["largest_shift_share"] = shifts[largest]
-    return row
+from gaitlab import cpg, gaits
+from gaitlab.gaits import MIN_TERRAIN_S
 
 
 def trace_terrain_gait(run: Run) -> Optional[dict[str, Any]]:
-    """The flat-versus-ramp table's columns that come from the evaluation's trace.csv
-    (:data:`analysis.gait_summary.TERRAIN_COLUMNS`), or None (too little of a terrain)."""
-    low, high = cpg_bounds(run)
-    return terrain_shift(settled(run.trace()), low, high)
+    """:func:`gaitlab.gaits.trace_terrain_gait` of the evaluation's trace.csv with the run's CPG
+    ranges, or None (too little of a terrain)."""
+    return gaits.trace_terrain_gait(run.trace(), *cpg_bounds(run))
 
 
 def terrain_gait_row(run: Run, table: str, label: str) -> Optional[dict[str, Any]]:

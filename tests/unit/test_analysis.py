@@ -28,6 +28,7 @@ from analysis.grouping import group_runs, table_of
 from analysis.studies import ablation, algorithms, pairs, robustness, slope_screen, vision
 from analysis.summary_stats import bootstrap_ci, wilson_ci
 from gaitlab import runs
+from gaitlab.gaits import GAIT_COLUMNS, TERRAIN_COLUMNS
 
 REPO = Path(__file__).resolve().parents[2]
 FIXTURE = REPO / "tests" / "fixtures" / "analysis"
@@ -1162,9 +1163,9 @@ def test_gait_tables_read_an_evaluations_gait_summary_where_its_trace_is_not_com
     make_tables.main([str(root), "--out", str(tmp_path / "traced"), *FIXTURE_ARGS])
     traced = pd.read_csv(tmp_path / "traced" / "gaits.csv", keep_default_na=False)
     [run] = [r for r in load_runs([root]) if r.evaluation is None]
-    assert set(gaits.trace_gait(run)) == set(gait_summary.GAIT_COLUMNS)
-    summary = {**traced.iloc[0][list(gait_summary.GAIT_COLUMNS)].to_dict(),
-               **dict.fromkeys(gait_summary.TERRAIN_COLUMNS)}  # the trial crossed too little of a ramp: empty
+    assert set(gaits.trace_gait(run)) == set(GAIT_COLUMNS)
+    summary = {**traced.iloc[0][list(GAIT_COLUMNS)].to_dict(),
+               **dict.fromkeys(TERRAIN_COLUMNS)}  # the trial crossed too little of a ramp: empty
     pd.DataFrame([summary]).to_csv(slope / "eval" / "gait_summary.csv", index=False)
     (slope / "eval" / "trace.csv").unlink()  # as on a clone: .gitignore kept it on the evaluating machine
     make_tables.main([str(root), "--out", str(tmp_path / "summary"), *FIXTURE_ARGS])
@@ -1176,9 +1177,9 @@ def test_gait_tables_read_an_evaluations_gait_summary_where_its_trace_is_not_com
 def test_a_gait_summary_with_terrain_columns_gives_the_flat_versus_ramp_row(tmp_path):
     slope = _copy_run("table_4_7/slope-cpg_mod/seed=0", tmp_path / "table_4_7" / "slope-cpg_mod" / "seed=0")
     (slope / "eval" / "trace.csv").unlink()
-    terrain = {name: 0.25 for name in gait_summary.TERRAIN_COLUMNS}
+    terrain = {name: 0.25 for name in TERRAIN_COLUMNS}
     terrain["largest_shift"] = "A_st"
-    gait = dict.fromkeys(gait_summary.GAIT_COLUMNS, 0.5) | {"traced_reached_goal": False, "on_bounds": ""}
+    gait = dict.fromkeys(GAIT_COLUMNS, 0.5) | {"traced_reached_goal": False, "on_bounds": ""}
     pd.DataFrame([gait | terrain]).to_csv(slope / "eval" / "gait_summary.csv", index=False)
     groups = [g for groups in group_runs(load_runs([tmp_path])).values() for g in groups]
     [row] = terrain_gaits.terrain_gait_rows(groups)

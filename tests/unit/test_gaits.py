@@ -1,12 +1,11 @@
-"""analysis/gaits.py: the settled part of a trace and the CPG parameters that sit on a Table 3.5 bound."""
+"""gaitlab/gaits.py: the settled part of a trace and the CPG parameters that sit on a Table 3.5 bound."""
 
 import numpy as np
 import pandas as pd
 import pytest
 
-from analysis.gaits import parameters_on_bounds, settled
-from analysis.terrain_gaits import terrain_shift
 from gaitlab import cpg
+from gaitlab.gaits import parameters_on_bounds, settled, terrain_shift
 
 
 def trace(seconds: float, **values: np.ndarray) -> pd.DataFrame:
