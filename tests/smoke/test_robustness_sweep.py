@@ -6,6 +6,7 @@ import sys
 
 import pandas as pd
 import pytest
+from tests.smoke.app_runner import run_gaitlab
 
 pytestmark = pytest.mark.slow
 
@@ -15,8 +16,7 @@ TINY = ["ppo.n_steps=256", "ppo.batch_size=64", "ppo.n_epochs=1", "train.n_envs=
 
 
 def gaitlab(*args, cwd=None):
-    result = subprocess.run([sys.executable, "-m", "gaitlab", *args], capture_output=True, text=True, timeout=600,
-                            cwd=cwd)
+    result = run_gaitlab(*args, cwd=cwd)
     assert result.returncode == 0, result.stderr
     return result
 

@@ -14,6 +14,7 @@ import yaml
 import pytest
 
 from gaitlab.runs import TRIAL_COLUMNS, RunPaths
+from tests.smoke.app_runner import run_gaitlab
 
 pytestmark = pytest.mark.slow
 
@@ -34,10 +35,9 @@ TINY = [
 ]
 
 
-def gaitlab(*args, check=True, timeout=600, **kwargs):
-    result = subprocess.run(
-        [sys.executable, "-m", "gaitlab", *args], capture_output=True, text=True, timeout=timeout, **kwargs
-    )
+def gaitlab(*args, check=True, cwd=None):
+    """The app in this process (the command line itself is tested by the Popen-based tests below)."""
+    result = run_gaitlab(*args, cwd=cwd)
     if check and result.returncode != 0:
         raise AssertionError(f"exit {result.returncode}\n{result.stdout}\n{result.stderr}")
     return result

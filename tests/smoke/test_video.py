@@ -7,6 +7,7 @@ import sys
 import imageio.v2 as imageio
 import numpy as np
 import pytest
+from tests.smoke.app_runner import run_gaitlab
 
 pytestmark = pytest.mark.slow
 
@@ -16,7 +17,7 @@ TINY = ["ppo.n_steps=256", "ppo.batch_size=64", "ppo.n_epochs=1", "train.n_envs=
 
 
 def gaitlab(*args):
-    result = subprocess.run([sys.executable, "-m", "gaitlab", *args], capture_output=True, text=True, timeout=600)
+    result = run_gaitlab(*args)
     assert result.returncode == 0, result.stderr
     return result
 
