@@ -4,7 +4,8 @@ Trials use fixed seeds ``eval.seed_base + trial`` (disjoint from training seeds,
 every run so methods meet the same paths) and the evaluation time limit (40 s); they run in
 ``eval.n_workers`` processes. The main evaluation (``eval.deterministic``) writes
 ``eval/trials.csv`` and ``eval/trace.csv`` (one trial that reached the goal if any did, else
-the longest); each of ``eval.extra_policies`` writes the same files to ``eval_<policy>/``.
+the longest), and for a CPG method that trial's gait as ``eval/gait_summary.csv``
+(:mod:`gaitlab.gaits`); each of ``eval.extra_policies`` writes the same files to ``eval_<policy>/``.
 ``eval.model`` picks the best (by training reward, as the thesis code did) or the final policy.
 """
 
@@ -22,7 +23,7 @@ import torch
 from stable_baselines3.common.vec_env import VecNormalize
 from tqdm import tqdm
 
-from gaitlab import cpg
+from gaitlab import cpg, gaits
 from gaitlab.config import Config, ConfigError
 from gaitlab.envs.factory import make_env
 from gaitlab.envs.locomotion import LocomotionEnv
@@ -164,7 +165,8 @@ def run_trials(cfg: Config, root: Path, model_choice: str, policy: str) -> list[
 
 
 def evaluate_policy(cfg: Config, root: Path, policy: str, out_dir: Path) -> dict[str, Any]:
-    """Evaluate one policy of the run in ``root``; writes trials.csv and trace.csv to ``out_dir``."""
+    """Evaluate one policy of the run in ``root``; writes trials.csv, trace.csv and (a CPG method)
+    gait_summary.csv to ``out_dir``."""
     model_choice = resolve_model_choice(root, cfg.eval.model)
     results = run_trials(cfg, root, model_choice, policy)
     rows = [row for row, _ in results]
@@ -175,7 +177,18 @@ def evaluate_policy(cfg: Config, root: Path, policy: str, out_dir: Path) -> dict
     trials = pd.DataFrame(rows, columns=[*TRIAL_COLUMNS, *extra])
     trials.to_csv(out_dir / "trials.csv", index=False)
     _trace_frame(results[best][1]).to_csv(out_dir / "trace.csv", index=False, float_format="%.6g")
+    write_gait_summary(cfg, out_dir)
     return trials_summary(trials, root, policy, model_choice, cfg.eval.normalizer)
+
+
+def write_gait_summary(cfg: Config, out_dir: Path) -> Optional[Path]:
+    """``<out_dir>/gait_summary.csv`` of a CPG method's evaluation, from its trace.csv as written
+    (rounded), so that it holds what analysis computes from that trace; None for other methods."""
+    if not METHODS[cfg.method.name].uses_cpg:
+        return None
+    low, high = cpg.param_bounds(cfg.cpg.freq_range, cfg.cpg.duty_range)
+    trace = pd.read_csv(out_dir / "trace.csv")
+    return gaits.write_summary(gaits.summary_row(trace, low, high, cfg.env.goal_m), out_dir)
 
 
 def model_timesteps(meta: dict[str, Any], model_choice: str) -> Optional[int]:

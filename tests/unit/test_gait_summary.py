@@ -100,3 +100,18 @@ def test_analysis_reads_the_same_rows_from_the_summary_as_from_the_trace(tmp_pat
     assert from_trace[0]["speed_mps"] == pytest.approx(0.375) and from_trace[0]["success_rate"] == pytest.approx(2 / 3)
     assert from_trace[1]["largest_shift"] == "A_sw"
     assert from_summary == from_trace
+
+
+def test_evaluation_writes_the_summary_analysis_reads_for_a_cpg_method_only(tmp_path):
+    import dataclasses
+
+    from gaitlab.config import load_config
+    from gaitlab.learn.evaluate import write_gait_summary
+
+    cfg = load_config(["env=slope", "method=cpg_mod"])
+    run = _run(tmp_path / "seed=0", dataclasses.asdict(cfg))
+    from_trace, from_summary = rows_from_trace_and_summary(run, lambda run: write_gait_summary(cfg, run.eval_dir))
+    assert from_summary == from_trace
+    direct = load_config(["env=plain", "method=direct"])
+    assert write_gait_summary(direct, _run(tmp_path / "direct").eval_dir) is None
+    assert not (tmp_path / "direct" / "eval" / gaits.FILE_NAME).exists()
