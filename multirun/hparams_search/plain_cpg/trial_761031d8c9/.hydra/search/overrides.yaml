@@ -1,0 +1,11 @@
+- control.action_repeat=1
+- train.n_envs=1
+- ppo.n_steps=4096
+- ppo.batch_size=256
+- ppo.n_epochs=10
+- ppo.learning_rate=0.0003108322797743649
+- ppo.gamma=0.99
+- ppo.gae_lambda=0.95
+- ppo.clip_range=0.4
+- ppo.log_std_init=-1.7959103785039439
+- hparams_search=plain_cpg

@@ -1,0 +1,11 @@
+- control.action_repeat=5
+- train.n_envs=16
+- ppo.n_steps=4096
+- ppo.batch_size=1024
+- ppo.n_epochs=10
+- ppo.learning_rate=0.0005489040135512261
+- ppo.gamma=0.995
+- ppo.gae_lambda=0.95
+- ppo.clip_range=0.4
+- ppo.log_std_init=-0.8554961884182533
+- hparams_search=plain_cpg

@@ -1,0 +1,11 @@
+- control.action_repeat=2
+- train.n_envs=16
+- ppo.n_steps=4096
+- ppo.batch_size=4096
+- ppo.n_epochs=10
+- ppo.learning_rate=0.0005560326839099771
+- ppo.gamma=0.999
+- ppo.gae_lambda=0.9
+- ppo.clip_range=0.1
+- ppo.log_std_init=-1.7132934251819072
+- hparams_search=plain_cpg

@@ -1,0 +1,11 @@
+- control.action_repeat=5
+- train.n_envs=1
+- ppo.n_steps=4096
+- ppo.batch_size=1024
+- ppo.n_epochs=20
+- ppo.learning_rate=0.00015517444782450665
+- ppo.gamma=0.99
+- ppo.gae_lambda=0.95
+- ppo.clip_range=0.2
+- ppo.log_std_init=-1.364033641212048
+- hparams_search=plain_cpg
