@@ -44,20 +44,14 @@ def untraced_evaluations(groups: Sequence[Group], env: Optional[str] = None) -> 
                    and has_trials(run) and not has_gait_data(run)})
 
 
-def untraced_note(untraced: Sequence[str], carried: int = 0, csv_name: str = "gaits.csv") -> str:
-    """The sentences a gait table adds for evaluations without their trace here: ``carried`` rows
-    taken from the table's previous build (``csv_name``), the ``untraced`` ones left out."""
-    note = ""
-    if carried:
-        note += (f" † {carried} row(s) carried from this table's previous build (analysis/out/{csv_name}): their "
-                 "trace.csv is not on this machine, and their trials.csv still has the trials and success rate the "
-                 "row was built from.")
-    if untraced:
-        per_directory = Counter(label.split("/", 1)[0] for label in untraced)
-        counts = ", ".join(f"{top} {n}" for top, n in sorted(per_directory.items()))
-        note += (f" Left out for want of their recorded trial (trace.csv, kept local by .gitignore on the machine "
-                 f"that evaluated them; re-evaluating a run writes it again): {len(untraced)} evaluation(s), {counts}.")
-    return note
+def untraced_note(untraced: Sequence[str]) -> str:
+    """The sentence a gait table adds for the ``untraced`` evaluations it leaves out ('' for none)."""
+    if not untraced:
+        return ""
+    per_directory = Counter(label.split("/", 1)[0] for label in untraced)
+    counts = ", ".join(f"{top} {n}" for top, n in sorted(per_directory.items()))
+    return (f" Left out for want of their recorded trial (trace.csv, kept local by .gitignore on the machine "
+            f"that evaluated them; re-evaluating a run writes it again): {len(untraced)} evaluation(s), {counts}.")
 
 
 def evaluation_label(run: Run) -> str:
@@ -108,40 +102,31 @@ def gait_row(run: Run, table: str, label: str) -> Optional[dict[str, Any]]:
         "success_rate": float(trials["reached_goal"].astype(bool).mean()),
         "mean_abs_final_y_m": float(trials["final_y_m"].abs().mean()),
         "failed_median_duration_s": float(failed["duration_s"].median()) if len(failed) else math.nan,
-        **gait, "run": run.name, "carried": False,
+        **gait, "run": run.name,
     }
-
-
-def carried_mark(row: dict[str, Any]) -> str:
-    """The Run cell: the run directory, marked † when the row was carried from the previous build."""
-    return f"{row['run_dir']} †" if row.get("carried") else str(row["run_dir"])
 
 
 RowFn = Callable[[Run, str, str], Optional[dict[str, Any]]]
 
 
-def rows_for(groups: Sequence[Group], row_fn: RowFn, unrecorded: Optional[RowFn] = None) -> list[dict[str, Any]]:
+def rows_for(groups: Sequence[Group], row_fn: RowFn) -> list[dict[str, Any]]:
     """``row_fn(run, table, label)`` for every run of ``groups`` with its gait recorded (trace or
-    summary), ``unrecorded`` (if given) for the others; the runs given no row are dropped."""
-    def row(run: Run, table: str, label: str) -> Optional[dict[str, Any]]:
-        if has_gait_data(run):
-            return row_fn(run, table, label)
-        return unrecorded(run, table, label) if unrecorded is not None else None
-    return [found for group in groups for run in group.runs if (found := row(run, group.table, group.label)) is not None]
+    summary); the runs given no row are dropped."""
+    return [found for group in groups for run in group.runs
+            if has_gait_data(run) and (found := row_fn(run, group.table, group.label)) is not None]
 
 
-def gait_rows(groups: Sequence[Group], unrecorded: Optional[RowFn] = None) -> list[dict[str, Any]]:
+def gait_rows(groups: Sequence[Group]) -> list[dict[str, Any]]:
     """One row per evaluation of every CPG run in ``groups`` (tables and ablations alike) that has
-    its trace or gait summary; ``unrecorded(run, table, label)`` may give a row for the others
-    (:mod:`analysis.carried_gait_rows`)."""
-    return rows_for(groups, gait_row, unrecorded)
+    its trace or gait summary."""
+    return rows_for(groups, gait_row)
 
 
 def gaits_markdown(rows: Sequence[dict[str, Any]], untraced: Sequence[str] = ()) -> str:
     """Markdown of the gaits table (``untraced``: evaluations left out, :func:`untraced_evaluations`)."""
     headers = ["Run", "Method", "Policy", "Success", "Mean |y| [m]", "Failed trials end [s]",
                "Speed [m/s]", "f [Hz]", "A_h", "A_st", "A_sw", "d", "o_h", "o_k", "Stride [m]", "On a bound"]
-    body = [[carried_mark(r), r["method_label"], f"{r['policy']}, {r['model']}", f"{100 * r['success_rate']:.0f} %",
+    body = [[r["run_dir"], r["method_label"], f"{r['policy']}, {r['model']}", f"{100 * r['success_rate']:.0f} %",
              fmt(r["mean_abs_final_y_m"]), fmt(r["failed_median_duration_s"], 1), fmt(r["speed_mps"]),
              *(fmt(r[name]) for name in cpg.PARAM_NAMES), fmt(r["stride_m"]), r["on_bounds"] or "—"] for r in rows]
     note = (
@@ -152,5 +137,5 @@ def gaits_markdown(rows: Sequence[dict[str, Any]], untraced: Sequence[str] = ())
         f"run's cpg.freq_range and cpg.duty_range) from "
         f"a bound for at least {100 * ON_BOUND_SHARE:g} % of those steps. Success, drift and the median "
         "duration of the failed trials are over all trials of the evaluation."
-    ) + untraced_note(untraced, sum(bool(r.get("carried")) for r in rows))
+    ) + untraced_note(untraced)
     return "### Gaits of the evaluated CPG policies\n\n" + markdown_table(headers, body) + "\n\n" + note

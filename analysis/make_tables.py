@@ -52,7 +52,7 @@ if __name__ == "__main__" and not __package__:  # started as a file: rerun as `p
     from as_module import rerun_as_module  # noqa: E402  (this file's folder, analysis/, is sys.path[0])
     rerun_as_module(__file__)
 
-from analysis import carried_gait_rows, falls, gaits, terrain_gaits, training_episodes  # noqa: E402
+from analysis import falls, gaits, terrain_gaits, training_episodes  # noqa: E402
 from analysis.studies import ablation, algorithms, pairs, robustness, slope_screen, vision  # noqa: E402
 from analysis.collect import DEFAULT_OUT, DEFAULT_ROOTS, Run, load_runs  # noqa: E402
 from analysis.grouping import Group, group_runs  # noqa: E402
@@ -478,26 +478,21 @@ def build_tables(roots: Sequence[Path], out: Path, reward: float = DEFAULT_REWAR
         write(out, "algorithms", markdown, rows)
         sections.append(markdown)
 
-    # an evaluation with neither trace.csv nor gait_summary.csv keeps its row from the previous build
-    # (temporary: analysis/carried_gait_rows.py) while its trials are unchanged
+    # an evaluation with neither trace.csv nor gait_summary.csv is left out, and its table says so
     policy_groups = [g for key, groups in grouped.items() if key != "table_3_2" for g in groups]
-    rows = gaits.gait_rows(policy_groups, carried_gait_rows.carrier(carried_gait_rows.previous_rows(out / "gaits.csv")))
-    carried = {carried_gait_rows.row_label(r) for r in rows if r["carried"]}
-    untraced = [label for label in gaits.untraced_evaluations(policy_groups) if label not in carried]
-    if carried or untraced:
-        print(f"analysis: {len(carried) + len(untraced)} CPG evaluation(s) have neither trace.csv nor gait_summary.csv "
-              f"here; the gait tables carry {len(carried)} row(s) from their previous build and leave {len(untraced)} out",
-              file=sys.stderr)
+    rows = gaits.gait_rows(policy_groups)
+    untraced = gaits.untraced_evaluations(policy_groups)
+    if untraced:
+        print(f"analysis: {len(untraced)} CPG evaluation(s) have neither trace.csv nor gait_summary.csv here; "
+              "the gait tables leave them out", file=sys.stderr)
     if rows:
         markdown = gaits.gaits_markdown(rows, untraced)
         write(out, "gaits", markdown, rows)
         sections.append(markdown)
 
-    carried_terrain = carried_gait_rows.carrier(carried_gait_rows.previous_rows(out / "terrain_gaits.csv"),
-                                                lambda run, row: gaits.evaluation_label(run) in carried)
-    rows = terrain_gaits.terrain_gait_rows(policy_groups, carried_terrain)
+    rows = terrain_gaits.terrain_gait_rows(policy_groups)
     if rows:  # plain runs never cross a ramp: only slope evaluations are missed
-        untraced_slope = [label for label in gaits.untraced_evaluations(policy_groups, env="slope") if label not in carried]
+        untraced_slope = gaits.untraced_evaluations(policy_groups, env="slope")
         markdown = terrain_gaits.terrain_gaits_markdown(rows, untraced_slope)
         write(out, "terrain_gaits", markdown, rows)
         sections.append(markdown)

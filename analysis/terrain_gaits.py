@@ -17,7 +17,7 @@ from typing import Any, Optional, Sequence
 from analysis.collect import Run
 from analysis.formatting import fmt, markdown_table
 from analysis.gait_summary import has_trace, summary_terrain_gait
-from analysis.gaits import RowFn, carried_mark, cpg_bounds, rows_for, run_dir_label, untraced_note
+from analysis.gaits import cpg_bounds, rows_for, run_dir_label, untraced_note
 from analysis.grouping import Group
 from analysis.labels import method_label, uses_cpg
 from gaitlab import cpg, gaits
@@ -44,15 +44,13 @@ def terrain_gait_row(run: Run, table: str, label: str) -> Optional[dict[str, Any
         "run_dir": run_dir_label(run),
         "policy": run.policy, "model": run.model,
         "energy_weight": float(run.get("reward.energy_weight", 0.0) or 0.0), **shift, "run": run.name,
-        "carried": False,
     }
 
 
-def terrain_gait_rows(groups: Sequence[Group], unrecorded: Optional[RowFn] = None) -> list[dict[str, Any]]:
-    """One row per evaluation of every CPG run in ``groups`` whose recorded trial crosses both
-    terrains; ``unrecorded(run, table, label)`` may give a row for the evaluations without their
-    trace or gait summary (:mod:`analysis.carried_gait_rows`)."""
-    return rows_for(groups, terrain_gait_row, unrecorded)
+def terrain_gait_rows(groups: Sequence[Group]) -> list[dict[str, Any]]:
+    """One row per evaluation of every CPG run in ``groups`` whose recorded trial (trace or gait
+    summary) crosses both terrains."""
+    return rows_for(groups, terrain_gait_row)
 
 
 def terrain_gaits_markdown(rows: Sequence[dict[str, Any]], untraced: Sequence[str] = ()) -> str:
@@ -60,7 +58,7 @@ def terrain_gaits_markdown(rows: Sequence[dict[str, Any]], untraced: Sequence[st
     evaluations left out for want of their gait (:func:`analysis.gaits.untraced_evaluations`)."""
     headers = ["Run", "Method", "Policy", "Energy weight", "Flat / ramp [s]", "Speed flat → ramp [m/s]",
                *cpg.PARAM_NAMES, "Largest shift"]
-    body = [[carried_mark(r), r["method_label"], f"{r['policy']}, {r['model']}", fmt(r["energy_weight"], 1),
+    body = [[r["run_dir"], r["method_label"], f"{r['policy']}, {r['model']}", fmt(r["energy_weight"], 1),
              f"{r['flat_s']:.1f} / {r['ramp_s']:.1f}", f"{fmt(r['speed_flat_mps'])} → {fmt(r['speed_ramp_mps'])}",
              *(f"{fmt(r[f'{n}_flat'])} → {fmt(r[f'{n}_ramp'])} ({100 * r[f'{n}_shift']:+.0f} %)" for n in cpg.PARAM_NAMES),
              f"{r['largest_shift']} {100 * r['largest_shift_share']:+.0f} %"] for r in rows]
@@ -70,5 +68,5 @@ def terrain_gaits_markdown(rows: Sequence[dict[str, Any]], untraced: Sequence[st
         "shift as a share of the parameter's Table 3.5 range. A gait that adapts to the ramps, as Figure 4.7 "
         "suggests, shows shifts of several per cent; one trial per row, so read a shift of a per cent or two as "
         f"noise. Runs that spend under {MIN_TERRAIN_S:g} s on either terrain (all plain runs) are left out."
-    ) + untraced_note(untraced, sum(bool(r.get("carried")) for r in rows), "terrain_gaits.csv")
+    ) + untraced_note(untraced)
     return "### Gait on platforms and on ramps\n\n" + markdown_table(headers, body) + "\n\n" + note

@@ -1132,31 +1132,6 @@ def test_gait_tables_say_which_evaluations_they_leave_out_for_want_of_a_trace(tm
     assert gaits.untraced_note([]) == ""
 
 
-def test_gait_tables_carry_a_row_whose_trace_went_while_its_trials_are_unchanged(tmp_path):
-    root = tmp_path / "multirun"
-    _copy_run("table_4_3/plain-cpg_mod/seed=0", root / "table_4_3" / "plain-cpg_mod" / "seed=0")
-    slope = _copy_run("table_4_7/slope-cpg_mod/seed=0", root / "table_4_7" / "slope-cpg_mod" / "seed=0")
-    out = tmp_path / "out"
-    make_tables.main([str(root), "--out", str(out), *FIXTURE_ARGS])  # built where the trace is
-    built = pd.read_csv(out / "gaits.csv").set_index("run_dir").loc["table_4_7/slope-cpg_mod/seed=0"]
-    assert not built["carried"]
-    (slope / "eval" / "trace.csv").unlink()  # a clone: the next build has no trace to read
-    make_tables.main([str(root), "--out", str(out), *FIXTURE_ARGS])
-    gaits_table = (out / "gaits.md").read_text()
-    assert "| table_4_7/slope-cpg_mod/seed=0 † |" in gaits_table and "† 1 row(s) carried" in gaits_table
-    assert "Left out for want" not in gaits_table
-    carried = pd.read_csv(out / "gaits.csv").set_index("run_dir").loc["table_4_7/slope-cpg_mod/seed=0"]
-    assert carried["carried"] and carried["f"] == pytest.approx(built["f"], rel=1e-5)
-    assert carried["speed_mps"] == pytest.approx(built["speed_mps"], rel=1e-5)
-    # a re-evaluation with other trials (here: one trial fewer) no longer matches the carried row: it is left out
-    trials = pd.read_csv(slope / "eval" / "trials.csv")
-    trials.iloc[1:].to_csv(slope / "eval" / "trials.csv", index=False)
-    make_tables.main([str(root), "--out", str(out), *FIXTURE_ARGS])
-    gaits_table = (out / "gaits.md").read_text()
-    assert "| table_4_3/plain-cpg_mod/seed=0 |" in gaits_table and "| table_4_7/slope-cpg_mod/seed=0" not in gaits_table
-    assert "1 evaluation(s), table_4_7 1." in gaits_table and "carried" not in gaits_table
-
-
 def test_gait_tables_read_an_evaluations_gait_summary_where_its_trace_is_not_committed(tmp_path):
     root = tmp_path / "multirun"
     slope = _copy_run("table_4_7/slope-cpg_mod/seed=0", root / "table_4_7" / "slope-cpg_mod" / "seed=0")
@@ -1169,7 +1144,7 @@ def test_gait_tables_read_an_evaluations_gait_summary_where_its_trace_is_not_com
     pd.DataFrame([summary]).to_csv(slope / "eval" / "gait_summary.csv", index=False)
     (slope / "eval" / "trace.csv").unlink()  # as on a clone: .gitignore kept it on the evaluating machine
     make_tables.main([str(root), "--out", str(tmp_path / "summary"), *FIXTURE_ARGS])
-    for name in ("gaits.csv", "gaits.md"):  # a fresh output directory: nothing carried from a previous build
+    for name in ("gaits.csv", "gaits.md"):
         assert (tmp_path / "summary" / name).read_text() == (tmp_path / "traced" / name).read_text(), name
     assert not (tmp_path / "summary" / "terrain_gaits.csv").exists()
 
@@ -1183,7 +1158,7 @@ def test_a_gait_summary_with_terrain_columns_gives_the_flat_versus_ramp_row(tmp_
     pd.DataFrame([gait | terrain]).to_csv(slope / "eval" / "gait_summary.csv", index=False)
     groups = [g for groups in group_runs(load_runs([tmp_path])).values() for g in groups]
     [row] = terrain_gaits.terrain_gait_rows(groups)
-    assert {name: row[name] for name in terrain} == terrain and not row["carried"]
+    assert {name: row[name] for name in terrain} == terrain
     [gait_row] = gaits.gait_rows(groups)
     assert gait_row["on_bounds"] == "" and gait_row["traced_reached_goal"] is False and gait_row["f"] == 0.5
 
