@@ -20,6 +20,8 @@ from gaitlab.config import complete_saved_config
 REPO = Path(__file__).resolve().parent.parent
 DEFAULT_ROOTS = (REPO / "multirun",)
 DEFAULT_OUT = REPO / "analysis" / "out"
+# runs of hyperparameter searches (conf/hparams_search/): trials on search seeds, never table rows
+SEARCH_EXPERIMENTS = "hparams_search/"
 
 
 @dataclass
@@ -159,6 +161,8 @@ def load_runs(roots: Iterable[Path | str], evaluations: bool = True) -> list[Run
             if not run.config:
                 print(f"analysis: skipping {root}: it has `done` but no config.yaml", file=sys.stderr)
                 continue
+            if str(run.config.get("experiment_name", "")).startswith(SEARCH_EXPERIMENTS):
+                continue  # a search trial's seed: its study scores it, no table pools it
             found[resolved] = run
     listed = list(found.values())
     if evaluations:

@@ -6,7 +6,7 @@ from typing import Any
 
 from omegaconf import OmegaConf
 
-from gaitlab.config.env import reward_keys_of_old
+from gaitlab.config.env import RewardConfig, reward_keys_of_old
 from gaitlab.config.schema import Config
 
 
@@ -49,4 +49,9 @@ def complete_saved_config(saved: dict[str, Any]) -> dict[str, Any]:
         else:
             node.setdefault(parts[-1], value)
     merged = OmegaConf.merge(OmegaConf.structured(Config), OmegaConf.create(patched))
-    return OmegaConf.to_container(merged, resolve=True)  # type: ignore[return-value]
+    completed: dict[str, Any] = OmegaConf.to_container(merged, resolve=True)  # type: ignore[assignment]
+    reward = completed["env"]["reward"]
+    # the old spellings as the validated schema mirrors them, so that a saved config reads the same
+    # whether it was saved with them, without them (null) or before the terms existed
+    completed["env"]["reward"] = {**reward, **RewardConfig(**reward).old_keys()}
+    return completed
