@@ -6,6 +6,8 @@ from gaitlab.bench import run_bench
 from gaitlab.config import ConfigError, load_config
 from gaitlab.learn.throughput import parse_setting, training_rate
 
+pytestmark = pytest.mark.slow  # real trainings through the worker pool and SB3's off-policy updates
+
 
 def test_bench_env_rows_compare_each_env_with_its_own_physics():
     rows = run_bench(load_config(["task=bench", "bench.steps=200", "bench.repeats=1", "bench.train_timesteps=0"]))

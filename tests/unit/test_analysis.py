@@ -93,6 +93,7 @@ def test_tables_without_runs_name_their_command_and_exit_0(tmp_path):
     assert not list((tmp_path / "out").glob("*.csv"))
 
 
+@pytest.mark.slow  # nine interpreter starts, each importing matplotlib and pandas
 @pytest.mark.parametrize("entry", ["make_tables", "make_figures", "run_status"])
 def test_entry_points_run_as_modules_and_as_files_from_any_directory(entry, tmp_path):
     as_module = [sys.executable, "-m", f"analysis.{entry}", "--help"]
