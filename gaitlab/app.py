@@ -14,6 +14,8 @@ from hydra.types import RunMode
 from omegaconf import DictConfig
 
 from gaitlab.config import CONF_DIR, Config, ConfigError, register_configs, to_config
+from gaitlab.runs import code_state, is_done
+from gaitlab.runs.lifecycle import wants_more_steps
 from gaitlab.workers import WorkerError
 
 log = logging.getLogger(__name__)
@@ -36,8 +38,6 @@ def resolve_run_dir(cfg: Config) -> Path:
 def run_train(cfg: Config) -> dict[str, float]:
     """Train (or resume) one run, evaluate it, mark it done; returns the evaluation summary."""
     from gaitlab.learn.pipeline import train_and_evaluate
-    from gaitlab.runs import is_done
-    from gaitlab.runs.lifecycle import wants_more_steps
 
     root = resolve_run_dir(cfg)
     if in_sweep() and is_done(root) and not cfg.overwrite and not wants_more_steps(cfg, root):
@@ -157,8 +157,6 @@ def report_error(message: str) -> None:
 
 def main() -> None:
     """Console entry (``gaitlab`` / ``python -m gaitlab``)."""
-    from gaitlab.runs import code_state
-
     code_state()  # the commit this process loaded, before a sweep's later jobs could see a newer one
     register_configs()
     _hydra_main()

@@ -16,8 +16,9 @@ import pybullet as p
 from rich.console import Console
 from rich.table import Table
 
-from gaitlab.config import ENV_NAMES, METHOD_NAMES, Config, load_config
+from gaitlab.config import ENV_NAMES, METHOD_NAMES, Config, ConfigError, load_config
 from gaitlab.envs.factory import latent_source, make_env
+from gaitlab.learn.throughput import training_rows
 from gaitlab.sim import terrain, world
 from gaitlab.sim.robot import STAND_POSE_RAD, Laikago
 
@@ -129,8 +130,6 @@ def run_bench(cfg: Config) -> list[dict[str, object]]:
     console.print(f"raw stepSimulation (Laikago standing, plain floor): {raw:.0f} steps/s")
     console.print(table)
     if cfg.bench.train_timesteps > 0:
-        from gaitlab.learn.throughput import training_rows
-
         training = training_rows(cfg)
         # the machine is shared: the ratios use raw physics measured before and after the rows
         raw_after = median_raw_physics_rate(cfg)
@@ -160,8 +159,6 @@ def run_bench(cfg: Config) -> list[dict[str, object]]:
 
 def _vision_rows(cfg: Config, rows: list[dict[str, object]]) -> list[dict[str, object]]:
     """Slope + vision (camera and frozen encoder every 50 steps) next to its no-vision row."""
-    from gaitlab.config import ConfigError
-
     method = "cpg_mod"
     try:
         run_cfg = load_config(["env=slope", f"method={method}", "env.vision=true", f"vae.checkpoint={cfg.vae.checkpoint}"])
