@@ -27,8 +27,7 @@ from gaitlab.config import EXECUTION_ONLY_KEYS
 IGNORED_KEYS = (
     "seed", "run_dir", "experiment_name", "variant", "overwrite", "algo.dir_suffix", *EXECUTION_ONLY_KEYS,
     # how a run was evaluated is compared as eval.policy, eval.model and eval.normalizer (see comparable_config)
-    "eval.deterministic", "eval.extra_policies", "eval.n_workers", "eval.out_dir", "eval.tag",
-    "vae.out_dir", "vae.export_dir", "vae.progress_bar", "collect.progress_bar",
+    "eval.deterministic", "eval.extra_policies", "eval.out_dir", "eval.tag", "vae.out_dir", "vae.export_dir",
     # the reward's terms that the old spellings (progress_weight, angular_weights, energy_weight)
     # mirror: rows are compared, and named, by those, as they were before env.reward.terms
     "env.reward.terms.progress", "env.reward.terms.angular", "env.reward.terms.energy", "env.reward.angular_axes",
