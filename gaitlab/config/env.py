@@ -6,7 +6,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
-from gaitlab.config.checks import check_optional_range, check_range, require
+from gaitlab.config.checks import check_optional_range, require
 from gaitlab.config.choices import ENV_NAMES, EXTRA_OBSERVATIONS, PENALTIES, START_POSES
 
 
@@ -25,6 +25,9 @@ class TerrainConfig:
     # the thesis code's path (its VAE never saw a colour cue). Retrain the VAE on images of
     # the same coloring (task=collect, task=vae) before training with vision on it.
     coloring: str = "by_kind"
+    # Beyond the thesis: a terrain curriculum for training (gaitlab.envs.curriculum) with this many
+    # ramp levels from flat to ramp_pitch_deg; 0: off (every episode on the thesis's path).
+    curriculum_levels: int = 0
 
     def __post_init__(self) -> None:
         require(self.coloring in ("by_kind", "uniform"), "env.terrain.coloring",
@@ -37,10 +40,12 @@ class TerrainConfig:
             "env.terrain.segment_lengths_m",
             "needs at least one positive length",
         )
-        check_range("env.terrain.ramp_pitch_deg", self.ramp_pitch_deg, low=0.0)
+        check_optional_range("env.terrain.ramp_pitch_deg", self.ramp_pitch_deg, low=0.0)  # low == high: one pitch
         require(self.ramp_pitch_deg[1] < 45.0, "env.terrain.ramp_pitch_deg", "must stay below 45 degrees")
         require(self.path_width_m > 0, "env.terrain.path_width_m", "must be positive")
         require(self.thickness_m > 0, "env.terrain.thickness_m", "must be positive")
+        require(self.curriculum_levels == 0 or self.curriculum_levels >= 2, "env.terrain.curriculum_levels",
+                f"0 (off) or at least 2 levels, got {self.curriculum_levels}")
 
 
 # The reward's running terms (gaitlab.envs.rewards has one function per name) and their default

@@ -20,6 +20,7 @@ from gaitlab import cpg
 from gaitlab.config import Config, ConfigError
 from gaitlab.envs import observations
 from gaitlab.envs.actions import cpg_param_bounds, make_action_model
+from gaitlab.envs.curriculum import TerrainCurriculum
 from gaitlab.envs.noise import ActuationDelay, MotorTargetNoise, SensorNoise, draw_randomization
 from gaitlab.envs.rewards import PENALTY, StepContext, active_terms, is_falling, step_reward
 from gaitlab.sim import disturbances, terrain, world
@@ -120,6 +121,10 @@ class LocomotionEnv(gym.Env):
                        else None)
         self._motor_noise = MotorTargetNoise(env_cfg.noise) if env_cfg.noise.motor_active else None
         self._randomize = env_cfg.randomize if env_cfg.randomize.active else None
+        levels = env_cfg.terrain.curriculum_levels
+        self.curriculum = (TerrainCurriculum(levels, env_cfg.terrain.ramp_pitch_deg)
+                           if levels and env_cfg.name == "slope" and not evaluation else None)
+        self._last_episode: Optional[tuple[float, bool]] = None  # (final x, reached goal), for the curriculum
         self._payload = (disturbances.Payload(self.client, self.robot.body)
                          if env_cfg.randomize.payload_kg is not None else None)
         self._delay = ActuationDelay()
@@ -136,6 +141,11 @@ class LocomotionEnv(gym.Env):
             terrain_cfg = env_cfg.terrain
             if self._randomize is not None and self._randomize.ramp_pitch_deg is not None:
                 terrain_cfg = dataclasses.replace(terrain_cfg, ramp_pitch_deg=list(self._randomize.ramp_pitch_deg))
+            if self.curriculum is not None:
+                if self._last_episode is not None:
+                    final_x_m, reached = self._last_episode
+                    self.curriculum.update(final_x_m, env_cfg.goal_m, reached, self.np_random)
+                terrain_cfg = dataclasses.replace(terrain_cfg, ramp_pitch_deg=self.curriculum.pitch_range_deg())
             terrain.remove_bodies(self.client, self._terrain_bodies)
             self.segments = terrain.slope_path(self.np_random, terrain_cfg)
             self._terrain_bodies = terrain.build_slope(self.client, self.segments, terrain_cfg)
@@ -227,10 +237,13 @@ class LocomotionEnv(gym.Env):
             self._episode_terms[name] += value
         if terminated or truncated:  # what the episode paid for, per part (logged by training)
             info["episode_reward_terms"] = dict(self._episode_terms)
+            self._last_episode = (info["x_m"], bool(reached_goal))
             if self.episode_physics:
                 info["episode_physics"] = dict(self.episode_physics)
         info["off_path"] = off_path
         info["moved_back"] = backward
+        if self.curriculum is not None:
+            info["terrain_level"] = self.curriculum.level
         obs = self._observe(state) if not sim_error else self._obs.copy()
         return obs, float(reward), terminated, truncated, info
 
