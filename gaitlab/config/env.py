@@ -57,6 +57,7 @@ REWARD_TERM_WEIGHTS: dict[str, float] = {
     "energy": 0.0,  # -(mechanical work this step) (J): sum |tau * omega| dt over the 8 motors (thesis §5.2)
     "action_rate": 0.0,  # -sum (a - a_previous)^2 over the policy's action entries, once per control step
     "velocity_tracking": 0.0,  # exp(-(v_x - tracking_velocity_mps)^2 / tracking_sigma), in (0, 1] (legged_gym)
+    "heading": 0.0,  # -(|yaw| + lateral_weight |y|): facing and staying on the path's line
 }
 ANGULAR_AXES = [1.0, 0.0, 1.0]  # |roll rate| + |yaw rate|: the thesis code's (Eq 3.3 as written: [1, 1, 0])
 # Spellings of the weights before env.reward.terms (old runs' configs, old command lines); each
@@ -104,6 +105,7 @@ class RewardConfig:
     tracking_velocity_mps: float = 1.0
     tracking_sigma: float = 0.25
     only_positive: bool = False
+    lateral_weight: float = 1.0  # the heading term's cost per metre off the line, beside its cost per radian
     # the old spellings (null: not given)
     progress_weight: Optional[float] = None
     angular_weights: Optional[list[float]] = None
@@ -126,6 +128,7 @@ class RewardConfig:
             require(self.v_max_mps > 0, "env.reward.v_max_mps", "must be positive or null (no cap)")
         require(self.tracking_velocity_mps > 0, "env.reward.tracking_velocity_mps", "must be positive (m/s)")
         require(self.tracking_sigma > 0, "env.reward.tracking_sigma", "must be positive ((m/s)^2)")
+        require(self.lateral_weight >= 0, "env.reward.lateral_weight", "must be >= 0 (per metre off the line)")
 
     def _check_terms(self) -> None:
         """Known names, weights >= 0; terms left out keep their default weights."""

@@ -295,6 +295,8 @@ class LocomotionEnv(gym.Env):
             motor_velocities_radps=state.motor_velocities_radps,
             action=action,
             previous_action=previous_action,
+            yaw_rad=float(state.rpy_rad[2]),
+            y_m=float(state.position_m[1]),
         )
 
     def _rates(self, state: RobotState) -> np.ndarray:

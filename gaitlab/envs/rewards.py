@@ -36,6 +36,8 @@ class StepContext:
     motor_velocities_radps: np.ndarray = field(default_factory=lambda: np.zeros(8))
     action: np.ndarray = field(default_factory=lambda: np.zeros(0))  # the policy's action held this step
     previous_action: Optional[np.ndarray] = None  # the action of the physics step before; None on an episode's first
+    yaw_rad: float = 0.0  # heading of the base (0: along the path, +x)
+    y_m: float = 0.0  # lateral offset of the base from the path's centre line
 
     @property
     def power_w(self) -> float:
@@ -109,6 +111,13 @@ def velocity_tracking(ctx: StepContext, cfg: RewardConfig) -> float:
         return 0.0
     error = ctx.dx_m / ctx.dt_s - cfg.tracking_velocity_mps
     return math.exp(-error * error / cfg.tracking_sigma)
+
+
+@reward_term("heading")
+def heading(ctx: StepContext, cfg: RewardConfig) -> float:
+    """-(|yaw| + lateral_weight |y|) (rad, m): the cost of facing away from the path's line and of
+    standing off it; the thesis leaves steering to the camera."""
+    return -(abs(ctx.yaw_rad) + cfg.lateral_weight * abs(ctx.y_m))
 
 
 def active_terms(cfg: RewardConfig) -> tuple[str, ...]:

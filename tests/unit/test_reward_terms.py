@@ -191,3 +191,10 @@ def test_the_new_reward_settings_are_checked_by_key():
                           ("env.reward.tracking_velocity_mps=-1", "tracking_velocity_mps")):
         with pytest.raises(ConfigError, match=key):
             load_config([override])
+
+
+def test_heading_costs_the_yaw_and_the_offset_from_the_line():
+    cfg = load_config(["env.reward.terms.heading=2", "env.reward.lateral_weight=0.5"]).env.reward
+    assert rewards.heading(_ctx(), cfg) == 0.0  # facing +x on the centre line
+    assert rewards.heading(_ctx(yaw_rad=-0.3, y_m=0.4), cfg) == pytest.approx(-(0.3 + 0.5 * 0.4))
+    assert rewards.weighted_terms(_ctx(yaw_rad=0.1), cfg)["heading"] == pytest.approx(-0.2)
