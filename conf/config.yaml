@@ -8,6 +8,7 @@ defaults:
   - algo: ppo            # ppo (the thesis) | sac | td3 (extensions, conf/algo/)
   - vae: default         # vision: Table 3.1 VAE, Table 3.2 hyperparameters
   - collect: default     # vision: task=collect image dataset
+  - recipe: thesis       # the training recipe (conf/recipe/): thesis = the thesis code's setup
   - _self_
   - experiment: null     # a thesis-table preset: experiment=table_4_3 | table_4_5 | table_4_7 | smoke
   - policy: null         # a shipped policy (conf/policy/): task=evaluate|video policy=plain_cpg_mod

@@ -4,6 +4,9 @@
 #   python -m gaitlab -m experiment=table_3_2         # rows 1-7 -> multirun/table_3_2/table_3_2_row<N>/seed=<seed>/
 # Each run directory holds losses.csv (column val_loss_thesis_def is Table 3.2's "lowest loss"
 # definition), metrics.json, encoder.pt, vae_full.pt and reconstructions.png.
+defaults:
+  - override /recipe: thesis  # the thesis setup, whatever the default recipe
+
 task: vae
 experiment_name: table_3_2
 

@@ -7,6 +7,7 @@ defaults:
   - /vec: one
   - override /env: plain
   - override /ppo: plain
+  - override /recipe: thesis  # the thesis setup, whatever the default recipe
 
 experiment_name: table_4_3
 train:

@@ -12,6 +12,7 @@ defaults:
   - /ablation: code_env_mod
   - override /method: cpg_mod
   - _self_
+  - override /recipe: thesis  # the thesis setup, whatever the default recipe
 
 experiment_name: table_4_3_code_env
 eval:

@@ -8,5 +8,6 @@ defaults:
   - /ablation: code_env_slope
   - override /ppo: slope  # Table 4.4 (code_env_slope alone picks Table 4.6's slope_small)
   - _self_
+  - override /recipe: thesis  # the thesis setup, whatever the default recipe
 
 experiment_name: table_4_5_code_env

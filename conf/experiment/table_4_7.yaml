@@ -7,6 +7,7 @@ defaults:
   - /vec: one
   - override /env: slope
   - override /ppo: slope_small
+  - override /recipe: thesis  # the thesis setup, whatever the default recipe
 
 experiment_name: table_4_7
 train:

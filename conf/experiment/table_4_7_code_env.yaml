@@ -12,5 +12,6 @@ defaults:
   - table_4_7
   - /ablation: code_env_slope
   - _self_
+  - override /recipe: thesis  # the thesis setup, whatever the default recipe
 
 experiment_name: table_4_7_code_env
