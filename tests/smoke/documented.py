@@ -141,14 +141,26 @@ def is_placeholder(value: str | None) -> bool:
     return value is not None and bool(PLACEHOLDER.match(value.strip()))
 
 
-def sweep_params(args: tuple[str, ...]) -> dict[str, str]:
-    """The preset's ``hydra.sweeper.params`` for these (single-valued) arguments, composed."""
+def _composed_hydra(args: tuple[str, ...]):
+    """The ``hydra`` node these (single-valued) arguments compose to."""
     from hydra import compose, initialize_config_dir
 
     from gaitlab.config import CONF_DIR, register_configs
 
     register_configs()
-    overrides = [a for a in args if not a.startswith("-") and not a.startswith("hydra/launcher")]
+    overrides = [a for a in args if not a.startswith(("-", "hydra/launcher", "hydra.launcher."))]
     with initialize_config_dir(str(CONF_DIR), version_base="1.3"):
-        composed = compose("config", overrides, return_hydra_config=True)
-    return {str(k): str(v) for k, v in (composed.hydra.sweeper.params or {}).items()}
+        return compose("config", overrides, return_hydra_config=True).hydra
+
+
+def sweep_params(args: tuple[str, ...]) -> dict[str, str]:
+    """The preset's ``hydra.sweeper.params`` for these (single-valued) arguments, composed."""
+    return {str(k): str(v) for k, v in (_composed_hydra(args).sweeper.params or {}).items()}
+
+
+def sweeps_into_multirun(args: tuple[str, ...]) -> bool:
+    """Whether the sweep writes under ``multirun/`` (the committed runs), not into a run it names."""
+    from omegaconf import OmegaConf
+
+    sweep = OmegaConf.to_container(_composed_hydra(args).sweep, resolve=False)
+    return str(sweep["dir"]).startswith("multirun/")

@@ -4,13 +4,14 @@ finished run, in a scratch folder so nothing committed is touched."""
 
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
+from tests.smoke.app_runner import run_gaitlab
 from tests.smoke.documented import (
     REPO, TASK_TINY, Documented, documented_commands, first_of_each_sweep, is_placeholder, override_value, sweep_params,
+    sweeps_into_multirun,
 )
 
 pytestmark = [pytest.mark.slow, pytest.mark.timeout(400)]
@@ -18,9 +19,9 @@ COMMANDS = documented_commands()
 PATH_KEYS = ("run_dir", "fork.source", "vae.export_dir", "eval.out_dir", "video.out")
 
 
-def gaitlab(args, cwd: Path, timeout: int = 360) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "gaitlab", *args], cwd=cwd, capture_output=True, text=True,
-                          timeout=timeout)
+def gaitlab(args, cwd: Path) -> subprocess.CompletedProcess:
+    """The documented command line, run by the app in this process (launchers still start their own)."""
+    return run_gaitlab(*args, cwd=cwd)
 
 
 @pytest.fixture(scope="module")
@@ -72,9 +73,10 @@ def tiny_command(command: Documented, cwd: Path, finished: Path, images: Path) -
     if "hydra/launcher=submitit_slurm" in args:  # no cluster here: the same plugin's local launcher
         args[args.index("hydra/launcher=submitit_slurm")] = "hydra/launcher=submitit_local"
     if command.multirun:
-        extra.append(f"hydra.sweep.dir={cwd / 'sweep'}")
+        single = tuple(a for a in args if not a.startswith("-"))
+        if sweeps_into_multirun(single):  # a sweep that files its jobs inside the run it names stays there
+            extra.append(f"hydra.sweep.dir={cwd / 'sweep'}")
         if task != "search":
-            single = tuple(a for a in args if not a.startswith("-"))
             extra += [f"hydra.sweeper.params.{key}={first_of_each_sweep('x=' + value)[2:]}"
                       for key, value in sweep_params(single).items()]
     if task == "search":
