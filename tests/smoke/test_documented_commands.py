@@ -58,6 +58,8 @@ def tiny_command(command: Documented, cwd: Path, finished: Path, images: Path) -
     for index, argument in enumerate(args):
         key = argument.split("=", 1)[0]
         if key not in PATH_KEYS:
+            if is_placeholder(override_value((argument,), key)):  # e.g. fork.why=<why>: the user's words
+                args[index] = f"{key}='a documented command, run on a tiny budget'"
             continue
         value = override_value((argument,), key)
         if key in ("run_dir", "fork.source") and (is_placeholder(value) or (REPO / value).exists()
