@@ -4,7 +4,7 @@ and the parameters' importances as a bar chart, from the study's SQLite file alo
     python -m analysis.studies.search multirun/hparams_search/plain_recipe/study.db
 
 writes ``analysis/out/search_<study>.md`` and ``search_<study>.png``. Importances are Optuna's random-forest
-(mean decrease in impurity) estimate over the completed trials (two at least); pruned trials are listed with the
+(mean decrease in impurity) estimate over the completed trials (eight at least); pruned trials are listed with the
 score they had reached, and a setting tried twice (queued again after an interruption) once.
 """
 
@@ -55,12 +55,16 @@ def trials_frame(study: Any) -> pd.DataFrame:
     return frame.reset_index(drop=True)
 
 
+# a forest fitted on fewer trials ranks noise; below this the report lists the trials alone
+MIN_TRIALS_FOR_IMPORTANCE = 8
+
+
 def importances(study: Any) -> dict[str, float]:
-    """Importance of each parameter over the completed trials (a random forest's mean decrease in impurity; {} with fewer than two)."""
+    """Importance of each parameter over the completed trials (a random forest's mean decrease in impurity; {} with fewer than MIN_TRIALS_FOR_IMPORTANCE)."""
     import optuna
 
     complete = [t for t in study.trials if t.state == optuna.trial.TrialState.COMPLETE]
-    if len(complete) < 2:
+    if len(complete) < MIN_TRIALS_FOR_IMPORTANCE:
         return {}
     # optuna 2.x's fANOVA reads sklearn trees in a layout newer sklearn no longer has; the random
     # forest's mean decrease in impurity needs only its feature_importances_
@@ -121,7 +125,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     if not args.study_db.is_file():
         parser.error(f"{args.study_db} does not exist; a search writes it (python -m gaitlab --multirun hparams_search=...)")
     table, chart = report(load_study(args.study_db, args.study), args.out)
-    print(f"wrote {table}" + (f" and {chart}" if chart else " (importances need two complete trials)"))
+    print(f"wrote {table}" + (f" and {chart}" if chart else f" (importances need {MIN_TRIALS_FOR_IMPORTANCE} complete trials)"))
     return 0
 
 
