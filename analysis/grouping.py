@@ -19,7 +19,7 @@ from typing import Any, Iterable, Optional, Sequence
 from analysis.collect import Run
 from analysis.labels import ALGOS, method_label, method_rank
 from analysis.thesis import RL_TABLES
-from gaitlab.config import EXECUTION_ONLY_KEYS
+from gaitlab.config import EXECUTION_ONLY_KEYS, flatten
 
 # Keys that may differ between runs pooled into one row: the seed and pure bookkeeping.
 # Sections a task never reads are ignored too (``rollout``, ``bench``, ``collect`` for
@@ -35,19 +35,9 @@ IGNORED_KEYS = (
 IGNORED_SECTIONS = {"train": ("rollout", "bench", "collect", "video", "search"), "vae": ()}
 
 
-def _flatten(node: Any, prefix: str = "") -> dict[str, Any]:
-    flat: dict[str, Any] = {}
-    if isinstance(node, dict):
-        for key, value in node.items():
-            flat.update(_flatten(value, f"{prefix}{key}."))
-    else:
-        flat[prefix[:-1]] = tuple(node) if isinstance(node, list) else node
-    return flat
-
-
 def comparable_config(run: Run, ignore_sections: Sequence[str] = ()) -> dict[str, Any]:
     """The run's config keys that must agree for pooling (ignored keys and sections dropped)."""
-    flat = _flatten(run.config)
+    flat = flatten(run.config)
     flat["eval.policy"] = run.policy  # a re-evaluation may differ from config.yaml
     flat["eval.model"] = run.model
     flat["eval.normalizer"] = run.normalizer
