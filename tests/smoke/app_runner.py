@@ -42,9 +42,23 @@ def _drop_handlers() -> None:
             root.removeHandler(handler)
 
 
-def run_gaitlab(*args: str, cwd: Optional[Path] = None) -> subprocess.CompletedProcess:
+# Launchers that start job processes of their own run in a fresh interpreter: joblib reuses its
+# loky workers across calls, and they keep the working directory of the call that started them.
+OWN_PROCESS_PREFIXES = ("hydra/launcher=joblib", "hydra/launcher=submitit", "hparams_search=")
+
+
+def needs_own_process(args: tuple[str, ...]) -> bool:
+    """Whether the command's launcher starts processes that must not outlive it (see above)."""
+    return any(arg.startswith(OWN_PROCESS_PREFIXES) for arg in args)
+
+
+def run_gaitlab(*args: str, cwd: Optional[Path] = None, timeout: Optional[float] = None) -> subprocess.CompletedProcess:
     """Run the app with ``args`` as its command line; stdout, stderr (the console log included)
-    and the exit code as a :class:`subprocess.CompletedProcess`, as ``subprocess.run`` gives them."""
+    and the exit code as a :class:`subprocess.CompletedProcess`, as ``subprocess.run`` gives them.
+    ``timeout`` applies to the commands that run in a process of their own."""
+    if needs_own_process(args):
+        return subprocess.run([sys.executable, "-m", "gaitlab", *args], cwd=cwd, capture_output=True, text=True,
+                              timeout=timeout)
     out, err = io.StringIO(), io.StringIO()
     code = 0
     with _argv_and_cwd(list(args), cwd), contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):

@@ -20,8 +20,9 @@ PATH_KEYS = ("run_dir", "fork.source", "vae.export_dir", "eval.out_dir", "video.
 
 
 def gaitlab(args, cwd: Path) -> subprocess.CompletedProcess:
-    """The documented command line, run by the app in this process (launchers still start their own)."""
-    return run_gaitlab(*args, cwd=cwd)
+    """The documented command line, run by the app in this process (or, with a launcher that starts
+    processes of its own, in a fresh one)."""
+    return run_gaitlab(*args, cwd=cwd, timeout=360)
 
 
 @pytest.fixture(scope="module")
@@ -83,6 +84,8 @@ def tiny_command(command: Documented, cwd: Path, finished: Path, images: Path) -
                       for key, value in sweep_params(single).items()]
     if task == "search":
         extra.append(f"hydra.sweeper.storage=sqlite:///{cwd / 'study.db'}")
+    if task == "collect" and override_value(tuple(args), "collect.out_dir") is None:
+        extra.append(f"collect.out_dir={cwd / 'vae_images'}")  # the default, data/vae_images, is the repo's
     if task == "vae" or any(a.startswith("experiment=table_3_2") for a in args):
         extra += [*TASK_TINY["vae"], f"vae.data_dir={images}", f"vae.out_dir={cwd / 'vae'}"]
     else:

@@ -1,8 +1,6 @@
 """experiment=robustness: one Hydra sweep evaluates a finished run under each conf/perturb/ setting."""
 
 import json
-import subprocess
-import sys
 
 import pandas as pd
 import pytest

@@ -35,9 +35,9 @@ TINY = [
 ]
 
 
-def gaitlab(*args, check=True, cwd=None):
+def gaitlab(*args, check=True, cwd=None, timeout=600):
     """The app in this process (the command line itself is tested by the Popen-based tests below)."""
-    result = run_gaitlab(*args, cwd=cwd)
+    result = run_gaitlab(*args, cwd=cwd, timeout=timeout)
     if check and result.returncode != 0:
         raise AssertionError(f"exit {result.returncode}\n{result.stdout}\n{result.stderr}")
     return result
