@@ -1,0 +1,16 @@
+- control.action_repeat=5
+- train.n_envs=8
+- ppo.n_steps=4096
+- ppo.batch_size=2048
+- ppo.n_epochs=10
+- ppo.learning_rate=6.240440215938535e-05
+- ppo.gamma=0.995
+- ppo.gae_lambda=0.9
+- ppo.clip_range=0.4
+- ppo.log_std_init=-1.7236340973027724
+- ppo.distribution=squashed_gsde
+- ppo.lr_schedule=constant
+- env.reward.penalty=time
+- env.reward.only_positive=False
+- env.observe=[]
+- hparams_search=plain_recipe

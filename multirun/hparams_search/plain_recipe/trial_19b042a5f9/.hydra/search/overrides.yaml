@@ -1,0 +1,16 @@
+- control.action_repeat=2
+- train.n_envs=8
+- ppo.n_steps=2048
+- ppo.batch_size=128
+- ppo.n_epochs=5
+- ppo.learning_rate=0.00030372847050863256
+- ppo.gamma=0.995
+- ppo.gae_lambda=0.95
+- ppo.clip_range=0.2
+- ppo.log_std_init=-0.6935983602857327
+- ppo.distribution=gaussian
+- ppo.lr_schedule=constant
+- env.reward.penalty=none
+- env.reward.only_positive=False
+- env.observe=[yaw,lateral_offset]
+- hparams_search=plain_recipe

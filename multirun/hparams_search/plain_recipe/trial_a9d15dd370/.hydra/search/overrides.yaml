@@ -1,0 +1,16 @@
+- control.action_repeat=2
+- train.n_envs=16
+- ppo.n_steps=8192
+- ppo.batch_size=512
+- ppo.n_epochs=10
+- ppo.learning_rate=0.00031153463513382485
+- ppo.gamma=0.995
+- ppo.gae_lambda=0.95
+- ppo.clip_range=0.2
+- ppo.log_std_init=-0.6443669264075398
+- ppo.distribution=squashed_gsde
+- ppo.lr_schedule=constant
+- env.reward.penalty=none
+- env.reward.only_positive=False
+- env.observe=[]
+- hparams_search=plain_recipe

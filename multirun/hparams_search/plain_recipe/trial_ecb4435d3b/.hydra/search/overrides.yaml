@@ -1,0 +1,16 @@
+- control.action_repeat=5
+- train.n_envs=8
+- ppo.n_steps=4096
+- ppo.batch_size=2048
+- ppo.n_epochs=10
+- ppo.learning_rate=0.0005560326839099771
+- ppo.gamma=0.999
+- ppo.gae_lambda=0.9
+- ppo.clip_range=0.1
+- ppo.log_std_init=-1.7132934251819072
+- ppo.distribution=gaussian
+- ppo.lr_schedule=constant
+- env.reward.penalty=time
+- env.reward.only_positive=False
+- env.observe=[]
+- hparams_search=plain_recipe
