@@ -112,7 +112,25 @@ class ResumeStudy(Callback):
             Path(self.storage[len(prefix):]).parent.mkdir(parents=True, exist_ok=True)
         study = optuna.create_study(study_name=self.study_name, storage=self.storage, load_if_exists=True,
                                     direction="maximize")
-        for frozen in study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.RUNNING,)):
-            study._storage.set_trial_state(frozen._trial_id, optuna.trial.TrialState.FAIL)
-            study.enqueue_trial(frozen.params)
-            log.info(f"search: trial {frozen.number} was left running by a stopped sweep; queued again")
+        requeue_stopped_trials(study)
+
+
+def requeue_stopped_trials(study: Any) -> list[dict[str, Any]]:
+    """Mark the trials a stopped sweep left running as failed and queue their settings again,
+    once each, unless a finished or queued trial already holds that setting; returns those queued."""
+    import optuna
+
+    states = optuna.trial.TrialState
+    held = [t.params for t in study.get_trials(deepcopy=False, states=(states.COMPLETE, states.PRUNED))]
+    held += [t.system_attrs.get("fixed_params", t.params)  # a queued trial's setting, before it runs
+             for t in study.get_trials(deepcopy=False, states=(states.WAITING,))]
+    queued = []
+    for frozen in study.get_trials(deepcopy=False, states=(states.RUNNING,)):
+        study._storage.set_trial_state(frozen._trial_id, states.FAIL)
+        if frozen.params in held:
+            continue
+        study.enqueue_trial(frozen.params)
+        held.append(frozen.params)
+        queued.append(frozen.params)
+        log.info(f"search: trial {frozen.number} was left running by a stopped sweep; queued again")
+    return queued
