@@ -1,0 +1,16 @@
+- control.action_repeat=5
+- train.n_envs=1
+- ppo.n_steps=2048
+- ppo.batch_size=512
+- ppo.n_epochs=20
+- ppo.learning_rate=0.0006031231172810335
+- ppo.gamma=0.999
+- ppo.gae_lambda=0.95
+- ppo.clip_range=0.2
+- ppo.log_std_init=-0.41260459328515875
+- ppo.distribution=squashed_gsde
+- ppo.lr_schedule=constant
+- env.reward.penalty=none
+- env.reward.only_positive=False
+- env.observe=[yaw,lateral_offset]
+- hparams_search=plain_recipe

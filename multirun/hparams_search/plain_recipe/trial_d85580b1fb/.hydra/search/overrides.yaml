@@ -1,0 +1,16 @@
+- control.action_repeat=2
+- train.n_envs=1
+- ppo.n_steps=4096
+- ppo.batch_size=512
+- ppo.n_epochs=20
+- ppo.learning_rate=0.00011282140446526806
+- ppo.gamma=0.99
+- ppo.gae_lambda=0.9
+- ppo.clip_range=0.4
+- ppo.log_std_init=-1.5662060312030521
+- ppo.distribution=gaussian
+- ppo.lr_schedule=linear
+- env.reward.penalty=none
+- env.reward.only_positive=True
+- env.observe=[yaw,lateral_offset]
+- hparams_search=plain_recipe
