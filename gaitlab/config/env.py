@@ -12,7 +12,8 @@ from gaitlab.config.choices import ENV_NAMES, EXTRA_OBSERVATIONS, PENALTIES, STA
 
 @dataclass
 class TerrainConfig:
-    """Slope path geometry (DESIGN §4.11); the plain env only uses ``lateral_friction``."""
+    """Slope path geometry (thesis §3.1: ramps of 5-10 degrees, platforms of 2, 3 or 4 m); the
+    plain env only uses ``lateral_friction``."""
 
     lateral_friction: Optional[float] = None
     start_pad_m: float = 2.0
@@ -291,7 +292,7 @@ class PushConfig:
 
 @dataclass
 class CameraConfig:
-    """Head camera of DESIGN §4.12 (``env.camera``): mount, lens, image size."""
+    """Head camera (``env.camera``): mount, lens and the 128x128 image size of Table 3.1."""
 
     width_px: int = 128
     height_px: int = 128
@@ -309,7 +310,7 @@ class CameraConfig:
 
 @dataclass
 class EnvConfig:
-    """One environment: plain floor or slope path (DESIGN §4.4, §4.6, §4.12)."""
+    """One environment: plain floor or slope path, its episode limits, reward and observation (Tables 3.3, 3.4)."""
 
     name: str = "plain"
     goal_m: float = 10.0
@@ -321,7 +322,7 @@ class EnvConfig:
     max_base_speed_mps: float = 20.0
     random_cpg_init: bool = True
     # Clip raw observations to Table 3.4 (gaitlab's first version). The thesis code does not:
-    # VecNormalize's +-10 sigma clip is all that bounds them (DESIGN §4.12).
+    # VecNormalize's +-10 sigma clip is all that bounds them.
     clip_observations: bool = False
     # Report the training time limit as a termination (the thesis code's gym-era `done`, so PPO
     # does not bootstrap past it) instead of a gymnasium truncation. Evaluation is unaffected.
@@ -330,7 +331,7 @@ class EnvConfig:
     # targets, base at 0.48 m) or `stand` (the thesis code's: hips 0, knees -0.7, base 0.47 m).
     start_pose: str = "pattern"
     # The frame of the angular rates in the observation, the angular penalty and the falling
-    # flag: `body` (DESIGN §4.1) or `world` (the thesis code's getBaseVelocity rates; forward
+    # flag: `body` (the IMU's frame) or `world` (the thesis code's getBaseVelocity rates; forward
     # is world x here, so world roll/pitch/yaw rates are about x/y/z).
     angular_rate_frame: str = "body"
     # Beyond Tables 3.3 / 3.4: extra observations, in this order (gaitlab.envs.observations), e.g.

@@ -14,11 +14,11 @@ from gaitlab.methods import METHOD_NAMES
 
 @dataclass
 class MethodConfig:
-    """Action model of Table 4.1 (DESIGN §4.9)."""
+    """Action model of Table 4.1 and how its actions map onto Table 3.5's ranges."""
 
     name: str = "cpg"
     residual_rad: float = 0.1
-    # DESIGN §4.9: clip = the thesis code's (action = parameter, Box with Table 3.5 bounds);
+    # clip = the thesis code's (action = parameter, Box with Table 3.5 bounds);
     # affine = [-1, 1] rescaled onto the ranges (gaitlab's first version).
     action_mapping: str = "clip"
     # cpg_mod residuals: code = a in [0, 1] -> r(2a - 1); centred = a in [-1, 1] -> r a.
@@ -36,7 +36,7 @@ class MethodConfig:
         require(
             self.action_mapping in ACTION_MAPPINGS,
             "method.action_mapping",
-            f"unknown mapping {self.action_mapping!r}; choose one of {ACTION_MAPPINGS} (DESIGN §4.9)",
+            f"unknown mapping {self.action_mapping!r}; choose one of {ACTION_MAPPINGS} (clip = the thesis code's, affine = [-1, 1] rescaled)",
         )
         require(
             self.residual_mapping in RESIDUAL_MAPPINGS,
@@ -47,7 +47,7 @@ class MethodConfig:
         check_range("method.knee_range_rad", self.knee_range_rad)
 
 
-# The thesis code's start gait (DESIGN §4.9): f, A_h, A_st, A_sw, d uniform; o_h = 0, o_k = 0.7.
+# The thesis code's start gait: f, A_h, A_st, A_sw, d uniform; o_h = 0, o_k = 0.7.
 CODE_INIT_RANGES = ((1.5, 5.0), (0.1, 0.5), (0.01, 0.2), (0.3, 0.7), (0.3, 0.7), (0.0, 0.0), (0.7, 0.7))
 
 
@@ -80,7 +80,7 @@ class CPGConfig:
     # env (environments/cpg_slope.py) used [0.05, 0.95], and its slope gaits walked at d ~ 0.3.
     duty_range: list[float] = field(default_factory=lambda: [0.5, 0.95])
     # FL, BR, FR, BL. Default: the thesis code's order (each leg lags the previous by 90 deg,
-    # DESIGN §4.7); [0, pi/2, pi, 3pi/2] is gaitlab's first (leading) order.
+    # where Eqs 3.4-3.10 leave the order open); [0, pi/2, pi, 3pi/2] is gaitlab's first (leading) order.
     phase_offsets_rad: list[float] = field(default_factory=lambda: list(CODE_PHASE_OFFSETS_RAD))
     # Start gait at reset: [low, high] per parameter (f, A_h, A_st, A_sw, d, o_h, o_k), drawn
     # uniformly; the default is the thesis code's. null draws uniformly over Table 3.5.

@@ -11,7 +11,7 @@ from gaitlab.config.schema import Config
 
 
 # Keys added after runs had been saved, whose default now differs from how those runs behaved:
-# a saved config.yaml without one of them gets the value it ran with (issue 10's switches).
+# a saved config.yaml without one of them gets the value it ran with (the switches that made the thesis code's semantics the default).
 LEGACY_VALUES: dict[str, Any] = {
     "method.action_mapping": "affine",
     "method.residual_mapping": "centred",

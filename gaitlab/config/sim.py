@@ -9,7 +9,7 @@ from gaitlab.config.checks import require
 
 @dataclass
 class SimConfig:
-    """PyBullet world settings (DESIGN §4.10, §5)."""
+    """PyBullet world settings: 500 Hz physics (thesis §3.1), solver iterations, motor force."""
 
     frequency_hz: int = 500
     solver_iterations: int = 50
